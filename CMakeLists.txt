@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+# C is required: VTK's package config looks for MPI C.
+project(isoskin VERSION 0.1.0 DESCRIPTION "Implicit skinning of rigged characters" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ISOSKIN_BUILD_TESTS "Build unit, CLI and benchmark tests" ON)
+option(ISOSKIN_WERROR "Treat compiler warnings as errors" OFF)
+option(ISOSKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(ISOSKIN_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/data/models"
+    CACHE PATH "Folder of the shared rigged test models (tests skip when it is absent)")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(IsoskinCompilerSettings)
+
+find_package(glm REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(ISOSKIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

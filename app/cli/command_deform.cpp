@@ -1,0 +1,77 @@
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "isoskin/deform_sequence.h"
+#include "isoskin/error.h"
+#include "isoskin/frame_range.h"
+#include "isoskin/rig_import.h"
+#include "progress_line.h"
+
+namespace isoskin::cli {
+
+Command addDeformCommand(CLI::App& app) {
+  struct Options {
+    std::string model;
+    std::vector<std::string> anims;
+    std::string clip;
+    std::string frames;
+    double fps = 30.0;
+    std::string method;
+    std::vector<std::string> rotations;
+    std::string output;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("deform", "Skin a clip frame by frame and write the frames");
+  cmd->add_option("MODEL", o->model, "Model file (.gltf, .glb, .fbx, .dae) or 'default'")
+      ->required();
+  cmd->add_option("--anim", o->anims, "File whose clips bind to the model's joints by name");
+  cmd->add_option("--clip", o->clip, "Clip name or index (default: the first clip)");
+  cmd->add_option("--frames", o->frames, "Frames A:B[:STEP], inclusive (default: the whole clip)");
+  cmd->add_option("--fps", o->fps, "Frames per second: frame f is at f / fps seconds")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->default_val(30.0);
+  cmd->add_option("--method", o->method, "Skinning method")
+      ->required()
+      ->check(CLI::IsMember({"lbs", "dqs"}));
+  cmd->add_option("--rotate", o->rotations,
+                  "Extra local rotation NAME=RX,RY,RZ (degrees, x then y then z), repeatable");
+  cmd->add_option("-o,--output", o->output, "OUT.pc2 (point cache) or a name with {frame} (OBJs)")
+      ->required();
+  return [o]() {
+    ImportReport report;
+    const Rig rig = loadRig(o->model, o->anims, report);
+    for (const std::string& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    const AnimationClip* clip = nullptr;
+    if (!o->clip.empty()) {
+      const int c = rig.findClip(o->clip);
+      if (c < 0) throw InputError("--clip", "the model has no clip '" + o->clip + "'");
+      clip = &rig.clips[static_cast<size_t>(c)];
+    } else if (!rig.clips.empty() && o->rotations.empty()) {
+      clip = &rig.clips.front();
+    }
+    const JointRotations rotations = parseJointRotations(rig, o->rotations);
+    const FrameRange range = !o->frames.empty() ? parseFrameRange(o->frames)
+                             : clip != nullptr  ? clipFrames(clip->duration, o->fps)
+                                                : FrameRange{};
+    const double fps = o->fps;
+    const PoseAtFrame poseAt = [&](int frame) {
+      Pose pose = clip != nullptr ? clipPose(rig, *clip, static_cast<float>(frame / fps))
+                                  : restPose(rig);
+      applyRotations(rotations, pose);
+      return pose;
+    };
+    std::unique_ptr<Deformer> deformer = makeBaseDeformer(rig, o->method);
+    std::unique_ptr<FrameSink> sink = makeFrameSink(o->output, rig);
+    ProgressLine progress;
+    deformSequence(range.frames(), fps, poseAt, *deformer, *sink, progress);
+    std::printf("wrote %zu frames of %zu vertices (%s, clip %s) to %s\n", range.frames().size(),
+                rig.vertexCount(), o->method.c_str(), clip ? clip->name.c_str() : "none (rest pose)",
+                sink->describe().c_str());
+    return kOk;
+  };
+}
+
+}  // namespace isoskin::cli

@@ -1,0 +1,36 @@
+// isoskin-cli: the engine, headless. Parses arguments, runs one subcommand, maps errors to
+// exit codes (0 success, 1 input or processing error, 2 usage error).
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+#include "isoskin/error.h"
+
+int main(int argc, char** argv) {
+  using namespace isoskin::cli;
+  CLI::App app{"isoskin-cli: implicit skinning of rigged characters, headless"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "isoskin-cli 0.1.0");
+  const Command info = addInfoCommand(app);
+  const Command deform = addDeformCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsageError;
+  }
+  try {
+    if (app.got_subcommand("info")) return info();
+    if (app.got_subcommand("deform")) return deform();
+  } catch (const isoskin::Cancelled&) {
+    return kInputError;
+  } catch (const isoskin::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kInputError;
+  }
+  return kUsageError;
+}

@@ -1,0 +1,25 @@
+# isoskin_core: the engine. No Qt and no VTK here.
+add_library(isoskin_core
+  src/animation.cpp
+  src/atomic_file.cpp
+  src/default_rig.cpp
+  src/deform_sequence.cpp
+  src/deformer.cpp
+  src/frame_range.cpp
+  src/frame_sink.cpp
+  src/obj_sequence_writer.cpp
+  src/pc2_writer.cpp
+  src/pose.cpp
+  src/rig.cpp
+  src/rig_import.cpp
+  src/rig_info.cpp
+  src/skinning.cpp
+  src/transform.cpp
+  src/weights.cpp
+  src/weld.cpp
+)
+add_library(isoskin::core ALIAS isoskin_core)
+target_include_directories(isoskin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(isoskin_core
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE Eigen3::Eigen TBB::tbb assimp::assimp isoskin_warnings)

@@ -1,0 +1,43 @@
+#pragma once
+// Poses: local joint transforms, from a clip at a time, from the rest pose, or from explicit
+// rotations; and the global and skinning matrices they give.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "isoskin/rig.h"
+
+namespace isoskin {
+
+/// One local transform per joint (Rig::joints order), relative to the joint's preTransform.
+struct Pose {
+  std::vector<Transform> local;
+};
+
+/// The nodes' rest transforms (which may differ from the bind pose; see bindPose).
+Pose restPose(const Rig& rig);
+
+/// The clip sampled at `seconds`; joints without a channel keep their rest transform.
+Pose clipPose(const Rig& rig, const AnimationClip& clip, float seconds);
+
+/// (joint index, extra rotation in the joint's local frame, applied after its own rotation).
+using JointRotations = std::vector<std::pair<int, glm::quat>>;
+
+/// Turns the given joints of `pose`: local rotation becomes rotation * extra.
+void applyRotations(const JointRotations& rotations, Pose& pose);
+
+/// Parses rotations given as "NAME=RX,RY,RZ": degrees about the joint's local x, then y, then
+/// z axes. Throws InputError naming the text when the joint is unknown or a number is invalid.
+JointRotations parseJointRotations(const Rig& rig, const std::vector<std::string>& specs);
+
+/// Model-frame joint matrices: G_j = G_parent * preTransform_j * local_j. Size joints.
+std::vector<glm::mat4> globalTransforms(const Rig& rig, const Pose& pose);
+
+/// Skinning matrices S_j = G_j * inverseBind_j (model frame -> posed model frame).
+std::vector<glm::mat4> skinningMatrices(const Rig& rig, const Pose& pose);
+
+/// Bind-time joint matrices from the inverse bind matrices: B_j = inverse(inverseBind_j).
+std::vector<glm::mat4> bindTransforms(const Rig& rig);
+
+}  // namespace isoskin

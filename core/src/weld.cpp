@@ -1,0 +1,45 @@
+#include "isoskin/weld.h"
+
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+namespace isoskin {
+namespace {
+
+struct CellHash {
+  size_t operator()(const glm::i64vec3& c) const {
+    return static_cast<size_t>(c.x * 73856093LL ^ c.y * 19349663LL ^ c.z * 83492791LL);
+  }
+};
+
+}  // namespace
+
+Welding weldByPosition(const std::vector<glm::vec3>& positions, float tolerance) {
+  // Quantise to cells of the tolerance: identical positions always share a cell; positions
+  // closer than the tolerance but across a cell border stay apart, which is harmless here.
+  const double cell = tolerance > 0.0f ? tolerance : 1e-12;
+  std::unordered_map<glm::i64vec3, uint32_t, CellHash> firstInCell;
+  firstInCell.reserve(positions.size());
+  Welding w;
+  w.toWelded.resize(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const glm::dvec3 p(positions[i]);
+    const glm::i64vec3 key(std::llround(p.x / cell), std::llround(p.y / cell),
+                           std::llround(p.z / cell));
+    const auto [it, inserted] = firstInCell.emplace(key, w.weldedCount);
+    if (inserted) ++w.weldedCount;
+    w.toWelded[i] = it->second;
+  }
+  return w;
+}
+
+std::vector<glm::uvec3> weldedTriangles(const Rig& rig) {
+  std::vector<glm::uvec3> t;
+  t.reserve(rig.triangles.size());
+  const auto& map = rig.welding.toWelded;
+  for (const glm::uvec3& tri : rig.triangles) t.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
+  return t;
+}
+
+}  // namespace isoskin

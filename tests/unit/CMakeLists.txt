@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(isoskin_unit_tests
+  animation_test.cpp
+  default_rig_test.cpp
+  frame_range_test.cpp
+  frame_sink_test.cpp
+  pose_test.cpp
+  rig_import_bad_input_test.cpp
+  rig_import_test.cpp
+  skinning_test.cpp
+  weights_test.cpp
+  weld_test.cpp
+)
+target_link_libraries(isoskin_unit_tests PRIVATE isoskin::core Eigen3::Eigen GTest::gtest GTest::gtest_main
+                                                 isoskin_warnings)
+target_compile_definitions(isoskin_unit_tests PRIVATE
+  ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")
+gtest_discover_tests(isoskin_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
