@@ -29,7 +29,17 @@ Command addDeformCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--anim", o->anims, "File whose clips bind to the model's joints by name");
   cmd->add_option("--clip", o->clip, "Clip name or index (default: the first clip)");
-  cmd->add_option("--frames", o->frames, "Frames A:B[:STEP], inclusive (default: the whole clip)");
+  cmd->add_option("--frames", o->frames, "Frames A:B[:STEP], inclusive (default: the whole clip)")
+      ->check(
+          [](const std::string& text) {
+            try {
+              parseFrameRange(text);
+              return std::string();
+            } catch (const InputError& e) {
+              return e.problem();
+            }
+          },
+          "A:B[:STEP]");
   cmd->add_option("--fps", o->fps, "Frames per second: frame f is at f / fps seconds")
       ->check(CLI::Range(1.0, 1000.0))
       ->default_val(30.0);
@@ -60,7 +70,7 @@ Command addDeformCommand(CLI::App& app) {
     const PoseAtFrame poseAt = [&](int frame) {
       Pose pose = clip != nullptr ? clipPose(rig, *clip, static_cast<float>(frame / fps))
                                   : restPose(rig);
-      applyRotations(rotations, pose);
+      applyRotations(rig, rotations, pose);
       return pose;
     };
     std::unique_ptr<Deformer> deformer = makeBaseDeformer(rig, o->method);

@@ -21,8 +21,8 @@ AnimationClip rotationClip(const std::string& name, int joint, const glm::vec3& 
   AnimationClip clip;
   clip.name = name;
   clip.duration = seconds;
-  JointChannel ch;
-  ch.joint = joint;
+  NodeChannel ch;
+  ch.node = joint;
   constexpr int kKeys = 11;
   for (int k = 0; k < kKeys; ++k) {
     const float s = static_cast<float>(k) / (kKeys - 1);
@@ -73,10 +73,15 @@ Rig makeArmRig(const ArmRigParams& p) {
 
   const char* names[] = {"shoulder", "elbow", "wrist"};
   for (int j = 0; j < 3; ++j) {
+    Node node;
+    node.name = names[j];
+    node.parent = j - 1;
+    node.restLocal.translation = glm::vec3(0.0f, 0.0f, j == 0 ? 0.0f : elbow);
+    rig.nodes.push_back(node);
     Joint joint;
     joint.name = names[j];
+    joint.node = j;
     joint.parent = j - 1;
-    joint.restLocal.translation = glm::vec3(0.0f, 0.0f, j == 0 ? 0.0f : elbow);
     joint.inverseBind =
         glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, -elbow * static_cast<float>(j)));
     rig.joints.push_back(joint);

@@ -9,15 +9,15 @@ namespace isoskin {
 
 Pose restPose(const Rig& rig) {
   Pose pose;
-  pose.local.reserve(rig.joints.size());
-  for (const Joint& j : rig.joints) pose.local.push_back(j.restLocal);
+  pose.local.reserve(rig.nodes.size());
+  for (const Node& n : rig.nodes) pose.local.push_back(n.restLocal);
   return pose;
 }
 
 Pose clipPose(const Rig& rig, const AnimationClip& clip, float seconds) {
   Pose pose = restPose(rig);
-  for (const JointChannel& ch : clip.channels) {
-    Transform& t = pose.local[static_cast<size_t>(ch.joint)];
+  for (const NodeChannel& ch : clip.channels) {
+    Transform& t = pose.local[static_cast<size_t>(ch.node)];
     t.translation = sampleTrack(ch.translation, seconds, t.translation);
     t.rotation = sampleTrack(ch.rotation, seconds, t.rotation);
     t.scale = sampleTrack(ch.scale, seconds, t.scale);
@@ -25,9 +25,9 @@ Pose clipPose(const Rig& rig, const AnimationClip& clip, float seconds) {
   return pose;
 }
 
-void applyRotations(const JointRotations& rotations, Pose& pose) {
+void applyRotations(const Rig& rig, const JointRotations& rotations, Pose& pose) {
   for (const auto& [joint, q] : rotations) {
-    Transform& t = pose.local[static_cast<size_t>(joint)];
+    Transform& t = pose.local[static_cast<size_t>(rig.joints[static_cast<size_t>(joint)].node)];
     t.rotation = glm::normalize(t.rotation * q);
   }
 }
@@ -54,12 +54,14 @@ JointRotations parseJointRotations(const Rig& rig, const std::vector<std::string
 }
 
 std::vector<glm::mat4> globalTransforms(const Rig& rig, const Pose& pose) {
-  std::vector<glm::mat4> g(rig.joints.size());
-  for (size_t j = 0; j < rig.joints.size(); ++j) {
-    const Joint& joint = rig.joints[j];
-    const glm::mat4 local = joint.preTransform * pose.local[j].matrix();
-    g[j] = joint.parent < 0 ? local : g[static_cast<size_t>(joint.parent)] * local;
+  std::vector<glm::mat4> node(rig.nodes.size());
+  for (size_t n = 0; n < rig.nodes.size(); ++n) {
+    const int parent = rig.nodes[n].parent;
+    node[n] = parent < 0 ? pose.local[n].matrix()
+                         : node[static_cast<size_t>(parent)] * pose.local[n].matrix();
   }
+  std::vector<glm::mat4> g(rig.joints.size());
+  for (size_t j = 0; j < rig.joints.size(); ++j) g[j] = node[static_cast<size_t>(rig.joints[j].node)];
   return g;
 }
 

@@ -13,6 +13,12 @@ int Rig::findJoint(const std::string& n) const {
   return -1;
 }
 
+int Rig::findNode(const std::string& n) const {
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
 int Rig::findClip(const std::string& nameOrIndex) const {
   for (size_t c = 0; c < clips.size(); ++c)
     if (clips[c].name == nameOrIndex) return static_cast<int>(c);
@@ -57,12 +63,20 @@ void validateRig(const Rig& rig, const std::string& source) {
     for (int c = 0; c < 3; ++c)
       if (rig.triangles[t][c] >= n)
         throw InputError(source, "triangle " + std::to_string(t) + " indexes a missing vertex");
+  for (size_t i = 0; i < rig.nodes.size(); ++i) {
+    if (rig.nodes[i].parent >= static_cast<int>(i))
+      throw InputError(source, "node '" + rig.nodes[i].name + "' comes before its parent");
+    if (!finite(rig.nodes[i].restLocal))
+      throw InputError(source, "node '" + rig.nodes[i].name + "' has a NaN or infinite transform");
+  }
   for (size_t j = 0; j < rig.joints.size(); ++j) {
     const Joint& joint = rig.joints[j];
     if (joint.parent >= static_cast<int>(j))
       throw InputError(source, "joint '" + joint.name + "' comes before its parent");
-    if (!isFinite(joint.inverseBind) || !isFinite(joint.preTransform) || !finite(joint.restLocal))
-      throw InputError(source, "joint '" + joint.name + "' has a NaN or infinite transform");
+    if (joint.node < 0 || joint.node >= static_cast<int>(rig.nodes.size()))
+      throw InputError(source, "joint '" + joint.name + "' has no node");
+    if (!isFinite(joint.inverseBind))
+      throw InputError(source, "joint '" + joint.name + "' has a NaN or infinite bind matrix");
     if (std::abs(glm::determinant(glm::mat3(joint.inverseBind))) < 1e-20f)
       throw InputError(source, "joint '" + joint.name + "' has a singular inverse bind matrix");
   }
@@ -81,9 +95,9 @@ void validateRig(const Rig& rig, const std::string& source) {
     }
   }
   for (const AnimationClip& clip : rig.clips) {
-    for (const JointChannel& ch : clip.channels) {
-      if (ch.joint < 0 || ch.joint >= static_cast<int>(rig.joints.size()))
-        throw InputError(source, "clip '" + clip.name + "' animates a missing joint");
+    for (const NodeChannel& ch : clip.channels) {
+      if (ch.node < 0 || ch.node >= static_cast<int>(rig.nodes.size()))
+        throw InputError(source, "clip '" + clip.name + "' animates a missing node");
       for (const glm::vec3& t : ch.translation.values)
         if (!finite(t)) throw InputError(source, "clip '" + clip.name + "' has NaN keys");
       for (const glm::vec3& s : ch.scale.values)

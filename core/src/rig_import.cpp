@@ -128,6 +128,28 @@ Track<T> convertKeys(const Key* keys, unsigned count, double tps, Convert conver
   return track;
 }
 
+/// True when every key of the channel equals its node's rest transform: such a channel changes
+/// nothing and can be dropped without a word.
+bool isStaticChannel(const aiScene& scene, const aiNodeAnim& ch) {
+  const aiNode* node = scene.mRootNode->FindNode(ch.mNodeName);
+  if (node == nullptr) return false;
+  aiVector3D scale, pos;
+  aiQuaternion rot;
+  node->mTransformation.Decompose(scale, rot, pos);
+  const auto near = [](const aiVector3D& a, const aiVector3D& b) {
+    return (a - b).Length() <= 1e-5f * std::max(1.0f, b.Length());
+  };
+  for (unsigned k = 0; k < ch.mNumPositionKeys; ++k)
+    if (!near(ch.mPositionKeys[k].mValue, pos)) return false;
+  for (unsigned k = 0; k < ch.mNumScalingKeys; ++k)
+    if (!near(ch.mScalingKeys[k].mValue, scale)) return false;
+  for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
+    const aiQuaternion& q = ch.mRotationKeys[k].mValue;
+    if (std::abs(q.w * rot.w + q.x * rot.x + q.y * rot.y + q.z * rot.z) < 1.0f - 1e-6f) return false;
+  }
+  return true;
+}
+
 std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
                                         const std::string& path, ImportReport& report,
                                         size_t& matchedChannels) {
@@ -144,13 +166,14 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
     std::vector<std::string> ignored;
     for (unsigned c = 0; c < anim.mNumChannels; ++c) {
       const aiNodeAnim& na = *anim.mChannels[c];
-      const int joint = rig.findJoint(na.mNodeName.C_Str());
-      if (joint < 0) {
-        ignored.emplace_back(na.mNodeName.C_Str());
+      const int node = rig.findNode(na.mNodeName.C_Str());
+      if (node < 0) {
+        ++report.ignoredChannels;
+        if (!isStaticChannel(scene, na)) ignored.emplace_back(na.mNodeName.C_Str());
         continue;
       }
-      JointChannel ch;
-      ch.joint = joint;
+      NodeChannel ch;
+      ch.node = node;
       ch.translation = convertKeys<aiVectorKey, glm::vec3>(
           na.mPositionKeys, na.mNumPositionKeys, tps,
           [](const aiVector3D& v) { return glm::vec3(v.x, v.y, v.z); }, path, clip.name);
@@ -167,12 +190,11 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
     }
     matchedChannels += clip.channels.size();
     if (!ignored.empty()) {
-      report.ignoredChannels += ignored.size();
       std::string names;
       for (size_t i = 0; i < ignored.size() && i < 4; ++i) names += (i ? ", " : "") + ignored[i];
       if (ignored.size() > 4) names += ", ...";
       report.warnings.push_back("clip '" + clip.name + "': " + std::to_string(ignored.size()) +
-                                " channel(s) animate nodes that are not joints and are ignored (" +
+                                " channel(s) move nodes that are not in the skin's hierarchy and are ignored (" +
                                 names + ")");
     }
     clips.push_back(std::move(clip));
@@ -185,46 +207,67 @@ struct JointSource {
   glm::mat4 inverseBind{1.0f};
 };
 
+/// The joints' nodes and all their ancestors, parents first (scene order), into rig.nodes.
+/// Returns each scene node's index in rig.nodes.
+std::unordered_map<const aiNode*, int> collectNodes(const aiScene& scene,
+                                                    const std::vector<JointSource>& sources,
+                                                    Rig& rig) {
+  std::unordered_map<const aiNode*, int> index;
+  for (const JointSource& s : sources)
+    for (const aiNode* n = s.node; n != nullptr && !index.count(n); n = n->mParent) index[n] = -1;
+  std::vector<const aiNode*> stack{scene.mRootNode};
+  while (!stack.empty()) {
+    const aiNode* n = stack.back();
+    stack.pop_back();
+    const auto it = index.find(n);
+    if (it == index.end()) continue;  // no joint below
+    it->second = static_cast<int>(rig.nodes.size());
+    Node node;
+    node.name = n->mName.C_Str();
+    node.parent = n->mParent != nullptr ? index.at(n->mParent) : -1;
+    node.restLocal = Transform::fromMatrix(toGlm(n->mTransformation));
+    rig.nodes.push_back(node);
+    for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back(n->mChildren[c]);
+  }
+  return index;
+}
+
 /// Joints are the union of all meshes' bones, by name; a joint's parent is its nearest ancestor
-/// node that is a joint, and the nodes in between fold into preTransform.
-std::vector<Joint> buildJoints(const std::vector<JointSource>& sources) {
+/// node that is a joint. Parents come first; the file's order is kept where it allows.
+std::vector<Joint> buildJoints(const std::vector<JointSource>& sources,
+                               const std::unordered_map<const aiNode*, int>& nodeIndex,
+                               std::vector<int>& newIndex) {
   std::unordered_map<const aiNode*, int> index;
   for (size_t j = 0; j < sources.size(); ++j) index[sources[j].node] = static_cast<int>(j);
   std::vector<Joint> joints(sources.size());
+  std::vector<size_t> depth(sources.size(), 0);
   for (size_t j = 0; j < sources.size(); ++j) {
     Joint& joint = joints[j];
-    const aiNode* node = sources[j].node;
-    joint.name = node->mName.C_Str();
+    joint.name = sources[j].node->mName.C_Str();
+    joint.node = nodeIndex.at(sources[j].node);
     joint.inverseBind = sources[j].inverseBind;
-    joint.restLocal = Transform::fromMatrix(toGlm(node->mTransformation));
-    glm::mat4 pre(1.0f);
-    for (const aiNode* n = node->mParent; n != nullptr; n = n->mParent) {
+    for (const aiNode* n = sources[j].node->mParent; n != nullptr; n = n->mParent) {
       const auto it = index.find(n);
-      if (it != index.end()) {
-        joint.parent = it->second;
-        break;
-      }
-      pre = toGlm(n->mTransformation) * pre;
+      if (it == index.end()) continue;
+      if (joint.parent < 0) joint.parent = it->second;
+      ++depth[j];
     }
-    joint.preTransform = pre;
   }
-  return joints;
-}
-
-/// Permutation that puts parents before children, keeping the order when it already does.
-std::vector<size_t> parentFirstOrder(const std::vector<Joint>& joints) {
-  std::vector<size_t> depth(joints.size(), 0);
-  for (size_t j = 0; j < joints.size(); ++j)
-    for (int p = joints[j].parent; p >= 0; p = joints[static_cast<size_t>(p)].parent) ++depth[j];
   std::vector<size_t> order(joints.size());
   for (size_t j = 0; j < order.size(); ++j) order[j] = j;
   bool sorted = true;
-  for (size_t j = 0; j < joints.size(); ++j)
-    sorted = sorted && joints[j].parent < static_cast<int>(j);
+  for (size_t j = 0; j < joints.size(); ++j) sorted = sorted && joints[j].parent < static_cast<int>(j);
   if (!sorted)
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t a, size_t b) { return depth[a] < depth[b]; });
-  return order;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return depth[a] < depth[b]; });
+  newIndex.assign(order.size(), -1);
+  for (size_t k = 0; k < order.size(); ++k) newIndex[order[k]] = static_cast<int>(k);
+  std::vector<Joint> out;
+  for (size_t k = 0; k < order.size(); ++k) {
+    Joint j = joints[order[k]];
+    if (j.parent >= 0) j.parent = newIndex[static_cast<size_t>(j.parent)];
+    out.push_back(std::move(j));
+  }
+  return out;
 }
 
 }  // namespace
@@ -286,15 +329,8 @@ Rig importRig(const std::string& path, ImportReport& report) {
       sources.push_back({node, ibm});
     }
   }
-  std::vector<Joint> unordered = buildJoints(sources);
-  const std::vector<size_t> order = parentFirstOrder(unordered);
-  std::vector<int> newIndex(order.size());
-  for (size_t k = 0; k < order.size(); ++k) newIndex[order[k]] = static_cast<int>(k);
-  for (size_t k = 0; k < order.size(); ++k) {
-    Joint j = unordered[order[k]];
-    if (j.parent >= 0) j.parent = newIndex[static_cast<size_t>(j.parent)];
-    rig.joints.push_back(std::move(j));
-  }
+  std::vector<int> newIndex;
+  rig.joints = buildJoints(sources, collectNodes(*scene, sources, rig), newIndex);
 
   // Vertices, triangles and weights of all skinned meshes, in the file's order.
   struct Influence {
@@ -377,11 +413,15 @@ Rig importRig(const std::string& path, ImportReport& report) {
     report.warnings.push_back(std::to_string(report.verticesOverFourInfluences) +
                               " vertices have more than 4 influences (up to " +
                               std::to_string(report.maxInfluences) + "); all are used");
+  std::string idle;
   for (size_t j = 0; j < rig.joints.size(); ++j)
-    if (perJoint[j] == 0) ++report.jointsWithoutVertices;
+    if (perJoint[j] == 0) {
+      if (report.jointsWithoutVertices++ < 6) idle += (idle.empty() ? "" : ", ") + rig.joints[j].name;
+    }
+  if (report.jointsWithoutVertices > 6) idle += ", ...";
   if (report.jointsWithoutVertices > 0)
     report.warnings.push_back(std::to_string(report.jointsWithoutVertices) +
-                              " joints carry no vertex");
+                              " joint(s) carry no vertex and get no field: " + idle);
 
   size_t matched = 0;
   rig.clips = convertClips(*scene, rig, path, report, matched);
@@ -398,7 +438,7 @@ std::vector<AnimationClip> importClips(const std::string& path, const Rig& rig,
   size_t matched = 0;
   std::vector<AnimationClip> clips = convertClips(*scene, rig, path, report, matched);
   if (matched == 0)
-    throw InputError(path, "no animation channel names a joint of " +
+    throw InputError(path, "no animation channel names a joint or an ancestor of one in " +
                                (rig.sourcePath.empty() ? rig.name : rig.sourcePath));
   return clips;
 }

@@ -11,7 +11,7 @@ namespace {
 TEST(Pose, GlobalTransformsChainThroughParents) {
   const Rig rig = makeArmRig();
   Pose pose = restPose(rig);
-  applyRotations(parseJointRotations(rig, {"elbow=90,0,0"}), pose);
+  applyRotations(rig, parseJointRotations(rig, {"elbow=90,0,0"}), pose);
   const std::vector<glm::mat4> g = globalTransforms(rig, pose);
   // The elbow stays at z = 5; the wrist swings from (0, 0, 10) to (0, -5, 5) about +x.
   EXPECT_NEAR(glm::length(glm::vec3(g[1][3]) - glm::vec3(0, 0, 5)), 0.0f, 1e-5f);
@@ -29,7 +29,7 @@ TEST(Pose, ClipPoseAtTheEndMatchesExplicitRotation) {
   const Rig rig = makeArmRig();
   const Pose a = clipPose(rig, rig.clips[0], rig.clips[0].duration);
   Pose b = restPose(rig);
-  applyRotations(parseJointRotations(rig, {"elbow=120,0,0"}), b);
+  applyRotations(rig, parseJointRotations(rig, {"elbow=120,0,0"}), b);
   EXPECT_NEAR(std::abs(glm::dot(a.local[1].rotation, b.local[1].rotation)), 1.0f, 1e-6f);
 }
 

@@ -179,10 +179,13 @@ TEST(RigImport, PabMeshPosesByClipsFromItsAnimationFiles) {
   const float expected[] = {8.6f, 0.8f, 0.6667f, 1.3333f};
   for (size_t c = 0; c < 4; ++c) {
     EXPECT_NEAR(rig.clips[c].duration, expected[c], 1e-3f) << rig.clips[c].name;
-    EXPECT_EQ(rig.clips[c].channels.size(), 53u) << rig.clips[c].name;  // every bone is driven
+    // Every bone is driven, and so is Hips, the node above them that carries the body's motion.
+    EXPECT_GE(rig.clips[c].channels.size(), 54u) << rig.clips[c].name;
+    EXPECT_TRUE(std::any_of(rig.clips[c].channels.begin(), rig.clips[c].channels.end(),
+                            [&](const NodeChannel& ch) { return rig.nodes[ch.node].name == "Hips"; }));
   }
   // crossarms bends the elbows by 82-94 degrees: the forearm's local rotation changes that much.
-  const int fore = rig.findJoint("LeftForeArm");
+  const int fore = rig.findNode("LeftForeArm");
   ASSERT_GE(fore, 0);
   float widest = 0.0f;
   const glm::quat q0 = clipPose(rig, rig.clips[0], 0.0f).local[fore].rotation;

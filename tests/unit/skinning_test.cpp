@@ -39,7 +39,7 @@ TEST(Skinning, BindPoseReproducesTheRestPositions) {
 TEST(Skinning, SingleInfluenceVerticesMoveRigidly) {
   const Rig rig = makeArmRig();
   Pose pose = restPose(rig);
-  applyRotations(parseJointRotations(rig, {"elbow=73,10,-20", "shoulder=0,30,0"}), pose);
+  applyRotations(rig, parseJointRotations(rig, {"elbow=73,10,-20", "shoulder=0,30,0"}), pose);
   const std::vector<glm::mat4> s = skinningMatrices(rig, pose);
   const std::vector<glm::vec3> lbs = skin(rig, pose, false), dqs = skin(rig, pose, true);
   const SparseWeights& w = rig.weights;

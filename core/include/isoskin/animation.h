@@ -17,9 +17,9 @@ struct Track {
   bool empty() const { return times.empty(); }
 };
 
-/// Keys of one joint. Values are local to the joint's parent (see Joint::restLocal).
-struct JointChannel {
-  int joint = -1;  // index into Rig::joints
+/// Keys of one node. Values are local to the node's parent (as Node::restLocal).
+struct NodeChannel {
+  int node = -1;  // index into Rig::nodes
   Track<glm::vec3> translation;
   Track<glm::quat> rotation;
   Track<glm::vec3> scale;
@@ -28,7 +28,7 @@ struct JointChannel {
 struct AnimationClip {
   std::string name;
   float duration = 0.0f;  // seconds; sampling clamps to [0, duration]'s keys
-  std::vector<JointChannel> channels;
+  std::vector<NodeChannel> channels;
 };
 
 /// Value of a track at time t (seconds): the key at a key time, lerp/slerp between keys, the

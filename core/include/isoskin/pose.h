@@ -10,7 +10,7 @@
 
 namespace isoskin {
 
-/// One local transform per joint (Rig::joints order), relative to the joint's preTransform.
+/// One local transform per node (Rig::nodes order), relative to the parent node.
 struct Pose {
   std::vector<Transform> local;
 };
@@ -18,20 +18,22 @@ struct Pose {
 /// The nodes' rest transforms (which may differ from the bind pose; see bindPose).
 Pose restPose(const Rig& rig);
 
-/// The clip sampled at `seconds`; joints without a channel keep their rest transform.
+/// The clip sampled at `seconds`; nodes without a channel keep their rest transform.
 Pose clipPose(const Rig& rig, const AnimationClip& clip, float seconds);
 
-/// (joint index, extra rotation in the joint's local frame, applied after its own rotation).
+/// (joint index into Rig::joints, extra rotation in the joint's local frame, applied after
+/// its own rotation).
 using JointRotations = std::vector<std::pair<int, glm::quat>>;
 
 /// Turns the given joints of `pose`: local rotation becomes rotation * extra.
-void applyRotations(const JointRotations& rotations, Pose& pose);
+void applyRotations(const Rig& rig, const JointRotations& rotations, Pose& pose);
 
 /// Parses rotations given as "NAME=RX,RY,RZ": degrees about the joint's local x, then y, then
 /// z axes. Throws InputError naming the text when the joint is unknown or a number is invalid.
 JointRotations parseJointRotations(const Rig& rig, const std::vector<std::string>& specs);
 
-/// Model-frame joint matrices: G_j = G_parent * preTransform_j * local_j. Size joints.
+/// Model-frame joint matrices, one per joint: the product of the local transforms of the
+/// joint's node and all its ancestors.
 std::vector<glm::mat4> globalTransforms(const Rig& rig, const Pose& pose);
 
 /// Skinning matrices S_j = G_j * inverseBind_j (model frame -> posed model frame).

@@ -19,14 +19,21 @@
 
 namespace isoskin {
 
+/// A node of the transform hierarchy: a joint, or a node above joints (an armature, a root
+/// that carries the character's motion, a helper between two joints). Clips animate nodes.
+struct Node {
+  std::string name;
+  int parent = -1;      // index into Rig::nodes, always smaller than this node's own
+  Transform restLocal;  // rest transform relative to the parent node (the file's node TRS)
+};
+
+/// A joint of the skin: a node whose transform moves vertices.
 struct Joint {
   std::string name;
-  int parent = -1;              // index into Rig::joints, always smaller than this joint's own
+  int node = -1;                // index into Rig::nodes
+  int parent = -1;              // nearest ancestor that is a joint (Rig::joints index), or -1;
+                                // always smaller than this joint's own index
   glm::mat4 inverseBind{1.0f};  // model frame -> this joint's frame at bind time
-  Transform restLocal;          // the node's own rest TRS, relative to preTransform
-  /// Static transforms of the non-joint nodes between the parent joint (or the scene root) and
-  /// this joint's node: global = global(parent) * preTransform * local.
-  glm::mat4 preTransform{1.0f};
 };
 
 /// Sparse per-vertex weights in compressed rows: the influences of vertex v are
@@ -60,6 +67,7 @@ struct Rig {
   std::string sourcePath;                // empty for rigs built in code
   std::vector<glm::vec3> restPositions;  // model frame, bind pose, in the file's vertex order
   std::vector<glm::uvec3> triangles;     // indices into restPositions, counter-clockwise outward
+  std::vector<Node> nodes;               // the joints' nodes and their ancestors, parents first
   std::vector<Joint> joints;             // parents before children
   SparseWeights weights;                 // one row per rest position
   std::vector<AnimationClip> clips;
@@ -69,6 +77,8 @@ struct Rig {
   size_t vertexCount() const { return restPositions.size(); }
   /// Index of the joint with that name, or -1.
   int findJoint(const std::string& name) const;
+  /// Index of the node with that name, or -1.
+  int findNode(const std::string& name) const;
   /// Index of the clip named `nameOrIndex`, or with that decimal index; -1 when none.
   int findClip(const std::string& nameOrIndex) const;
   /// Length of the rest positions' bounding-box diagonal (model units).

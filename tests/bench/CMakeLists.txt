@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(isoskin_bench skinning_bench.cpp)
+target_link_libraries(isoskin_bench PRIVATE isoskin::core benchmark::benchmark isoskin_warnings)
+target_compile_definitions(isoskin_bench PRIVATE ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")

@@ -1,0 +1,82 @@
+# CLI behaviour: exit codes (0 ok, 1 input error, 2 usage error), messages, outputs.
+
+set(cli $<TARGET_FILE:isoskin-cli>)
+set(tmp ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${tmp})
+set(models ${ISOSKIN_MODELS_DIR})
+
+# isoskin_cli_test(NAME CODE ARGS... [STDOUT re] [STDERR re] [PREPARE p] [FILE_SIZE f] [NO_FILE f]
+#                  [MODELS])  MODELS: skipped when the shared models folder is absent.
+function(isoskin_cli_test name code)
+  cmake_parse_arguments(T "MODELS" "STDOUT;STDERR;PREPARE;FILE_SIZE;NO_FILE" "ARGS" ${ARGN})
+  string(JOIN "|" joined ${cli} ${T_ARGS})
+  set(defs -DCMD=${joined} -DCODE=${code})
+  foreach(key STDOUT STDERR PREPARE FILE_SIZE NO_FILE)
+    if(DEFINED T_${key})
+      list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  if(T_MODELS AND NOT IS_DIRECTORY "${models}")
+    add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -E echo
+             "SKIPPED: shared models folder absent: ${models}")
+    set_tests_properties(cli.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" LABELS cli)
+    return()
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# Help and usage.
+isoskin_cli_test(help 0 ARGS --help STDOUT "info.*deform")
+isoskin_cli_test(info_help 0 ARGS info --help STDOUT "--anim.*--json")
+isoskin_cli_test(deform_help 0 ARGS deform --help STDOUT "--frames.*--method")
+isoskin_cli_test(no_command 2 ARGS STDERR "subcommand")
+isoskin_cli_test(unknown_option 2 ARGS info default --bogus STDERR "bogus")
+isoskin_cli_test(deform_needs_output 2 ARGS deform default --method lbs STDERR "output")
+isoskin_cli_test(deform_bad_method 2 ARGS deform default --method xyz -o ${tmp}/x.pc2 STDERR "method")
+isoskin_cli_test(deform_bad_frames 2 ARGS deform default --method lbs --frames 9:2 -o ${tmp}/x.pc2
+                 STDERR "before the first")
+isoskin_cli_test(deform_bad_fps 2 ARGS deform default --method lbs --fps 0 -o ${tmp}/x.pc2 STDERR "fps")
+
+# The default rig.
+isoskin_cli_test(info_default 0 ARGS info default STDOUT "vertices +2594.*triangles +5184.*shoulder.*elbow.*wrist.*bend.*twist")
+isoskin_cli_test(info_default_json 0 ARGS info default --json STDOUT "\"vertices\": 2594")
+# 61 frames (0..60 at 30 fps over 2 s) of 2594 vertices: 32 + 61 * 2594 * 12 bytes.
+isoskin_cli_test(deform_default_pc2 0 ARGS deform default --clip bend --method dqs -o ${tmp}/bend.pc2
+                 STDOUT "wrote 61 frames" STDERR "deform dqs: 100%" FILE_SIZE ${tmp}/bend.pc2:1898840)
+isoskin_cli_test(deform_default_obj 0 ARGS deform default --clip twist --frames 0:60:30 --method lbs
+                 -o ${tmp}/twist_{frame}.obj STDOUT "wrote 3 frames.*twist_0000.obj .. .*twist_0060.obj")
+isoskin_cli_test(deform_rotate 0 ARGS deform default --rotate elbow=90,0,0 --method lbs -o ${tmp}/rot.pc2
+                 STDOUT "wrote 1 frames" FILE_SIZE ${tmp}/rot.pc2:31160)
+isoskin_cli_test(deform_bad_rotate 1 ARGS deform default --rotate knee=90,0,0 --method lbs -o ${tmp}/r.pc2
+                 STDERR "no joint named 'knee'" NO_FILE ${tmp}/r.pc2)
+isoskin_cli_test(deform_unknown_clip 1 ARGS deform default --clip run --method lbs -o ${tmp}/c.pc2
+                 STDERR "no clip 'run'" NO_FILE ${tmp}/c.pc2)
+isoskin_cli_test(deform_unknown_output 1 ARGS deform default --method lbs -o ${tmp}/out.fbx
+                 STDERR "unknown output kind")
+isoskin_cli_test(deform_missing_folder 1 ARGS deform default --method lbs -o ${tmp}/no/such/dir/x.pc2
+                 STDERR "cannot create the output file")
+
+# Bad input files: a clear message naming the file, exit 1, never a crash.
+isoskin_cli_test(missing_file 1 ARGS info ${tmp}/missing.glb STDERR "missing.glb: no such file")
+isoskin_cli_test(empty_file 1 ARGS info ${tmp}/empty.glb PREPARE empty:${tmp}/empty.glb
+                 STDERR "empty.glb: the file is empty")
+isoskin_cli_test(random_bytes 1 ARGS info ${tmp}/random.fbx PREPARE random:${tmp}/random.fbx
+                 STDERR "random.fbx: cannot read")
+isoskin_cli_test(truncated_glb 1 ARGS deform ${tmp}/truncated.glb --method lbs -o ${tmp}/t.pc2
+                 PREPARE truncate:${models}/fox/Fox.glb:60000:${tmp}/truncated.glb
+                 STDERR "truncated.glb: cannot read" NO_FILE ${tmp}/t.pc2 MODELS)
+isoskin_cli_test(anim_without_mesh_joints 1 ARGS info default --anim ${models}/fox/Fox.glb
+                 STDERR "Fox.glb: no animation channel names a joint" MODELS)
+
+# Real models.
+isoskin_cli_test(info_cesium_json 0 ARGS info ${models}/cesium_man/cesium_man.gltf --json
+                 STDOUT "\"renormalised_vertices\": 210.*\"triangles\": 4672" MODELS)
+isoskin_cli_test(info_pab_with_anims 0 ARGS info ${models}/pab_generic_man/arnaud.fbx
+                 --anim ${models}/pab_generic_man/crossarms.fbx --anim ${models}/pab_generic_man/locomotions.fbx
+                 STDOUT "crossarms.*jog.*run.*walk" MODELS)
+isoskin_cli_test(deform_pab_walk 0 ARGS deform ${models}/pab_generic_man/arnaud.fbx
+                 --anim ${models}/pab_generic_man/locomotions.fbx --clip walk --frames 0:9 --method dqs
+                 -o ${tmp}/walk.pc2 FILE_SIZE ${tmp}/walk.pc2:2401232 MODELS)
+isoskin_cli_test(deform_mannequiny_run 0 ARGS deform ${models}/mannequiny/mannequiny.glb --clip run_root.001
+                 --method lbs -o ${tmp}/run.pc2 STDOUT "wrote 20 frames of 12597 vertices" MODELS)
