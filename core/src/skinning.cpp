@@ -1,7 +1,7 @@
 #include "isoskin/skinning.h"
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -24,32 +24,29 @@ struct DualJoint {
   glm::mat3 scaleShear;
 };
 
-DualJoint splitSkinningMatrix(const glm::mat4& m) {
-  Eigen::Matrix3d a;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a(r, c) = m[c][r];
-  // Polar decomposition A = R S through the SVD A = U D V^T: R = U V^T, S = V D V^T.
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d u = svd.matrixU();
-  Eigen::Vector3d d = svd.singularValues();
-  const Eigen::Matrix3d& v = svd.matrixV();
-  if ((u * v.transpose()).determinant() < 0.0) {  // keep R a rotation; the reflection goes to S
-    u.col(2) = -u.col(2);
-    d(2) = -d(2);
+/// Rotation factor of the polar decomposition A = R S (S symmetric), by Higham's iteration
+/// R <- (R + R^-T) / 2. A reflection in A is moved into S by flipping A's first column first.
+glm::dmat3 polarRotation(glm::dmat3 a) {
+  if (glm::determinant(a) < 0.0) a[0] = -a[0];
+  glm::dmat3 r = a;
+  for (int it = 0; it < 50; ++it) {
+    const glm::dmat3 next = 0.5 * (r + glm::transpose(glm::inverse(r)));
+    double change = 0.0;
+    for (int c = 0; c < 3; ++c) change = std::max(change, glm::length(next[c] - r[c]));
+    r = next;
+    if (change < 1e-12) break;
   }
-  const Eigen::Matrix3d rot = u * v.transpose();
-  const Eigen::Matrix3d s = v * d.asDiagonal() * v.transpose();
-  glm::mat3 r3, s3;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      r3[c][r] = static_cast<float>(rot(r, c));
-      s3[c][r] = static_cast<float>(s(r, c));
-    }
+  return r;
+}
+
+DualJoint splitSkinningMatrix(const glm::mat4& m) {
+  const glm::dmat3 a(m);
+  const glm::dmat3 r = polarRotation(a);
   DualJoint dj;
-  dj.real = glm::normalize(glm::quat_cast(r3));
+  dj.real = glm::normalize(glm::quat_cast(glm::mat3(r)));
   const glm::vec3 t(m[3]);
   dj.dual = 0.5f * (glm::quat(0.0f, t.x, t.y, t.z) * dj.real);
-  dj.scaleShear = s3;
+  dj.scaleShear = glm::mat3(glm::transpose(r) * a);
   return dj;
 }
 
