@@ -263,6 +263,9 @@ def main():
                              capture_output=True, text=True)
         if run.returncode != 0:
             sys.stderr.write(run.stderr)
+            how = (f'was killed by signal {-run.returncode}' if run.returncode < 0
+                   else f'exited with code {run.returncode}')
+            print(f'{args.model}: isoskin-cli deform {how}', file=sys.stderr)
             sys.exit(1)
         objs = sorted(glob.glob(os.path.join(tmp, 'out_*.obj')))
         if len(objs) != 1:
