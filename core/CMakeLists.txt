@@ -7,6 +7,7 @@ add_library(isoskin_core
   src/deformer.cpp
   src/frame_range.cpp
   src/frame_sink.cpp
+  src/gltf_preflight.cpp
   src/obj_sequence_writer.cpp
   src/pc2_writer.cpp
   src/pose.cpp

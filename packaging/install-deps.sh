@@ -10,7 +10,7 @@ build_pkgs=(
   libopenvdb-dev libboost-iostreams-dev libopenvdb-tools
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
-  clang-format
+  clang-format python3
 )
 runtime_pkgs=(xvfb xauth libgl1-mesa-dri mesa-utils-bin)
 

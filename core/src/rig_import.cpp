@@ -13,6 +13,7 @@
 
 #include "isoskin/default_rig.h"
 #include "isoskin/error.h"
+#include "isoskin/gltf_preflight.h"
 #include "isoskin/weights.h"
 #include "isoskin/weld.h"
 
@@ -77,12 +78,14 @@ bool finiteValue(const glm::quat& q) {
   return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
 
-const aiScene* readScene(Assimp::Importer& importer, const std::string& path) {
+const aiScene* readScene(Assimp::Importer& importer, const std::string& path,
+                         std::vector<std::string>& warnings) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw InputError(path, "no such file");
   if (!fs::is_regular_file(st)) throw InputError(path, "not a regular file");
   if (fs::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
+  if (isGltf(path)) preflightGltf(path, warnings);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_REMOVE_EMPTY_BONES, false);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -274,7 +277,7 @@ std::vector<Joint> buildJoints(const std::vector<JointSource>& sources,
 
 Rig importRig(const std::string& path, ImportReport& report) {
   Assimp::Importer importer;
-  const aiScene* scene = readScene(importer, path);
+  const aiScene* scene = readScene(importer, path, report.warnings);
   if (scene->mNumMeshes == 0) throw InputError(path, "the file has no mesh");
 
   const bool gltf = isGltf(path);
@@ -433,7 +436,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
 std::vector<AnimationClip> importClips(const std::string& path, const Rig& rig,
                                        ImportReport& report) {
   Assimp::Importer importer;
-  const aiScene* scene = readScene(importer, path);
+  const aiScene* scene = readScene(importer, path, report.warnings);
   if (scene->mNumAnimations == 0) throw InputError(path, "the file has no animation");
   size_t matched = 0;
   std::vector<AnimationClip> clips = convertClips(*scene, rig, path, report, matched);

@@ -80,3 +80,28 @@ isoskin_cli_test(deform_pab_walk 0 ARGS deform ${models}/pab_generic_man/arnaud.
                  -o ${tmp}/walk.pc2 FILE_SIZE ${tmp}/walk.pc2:2401232 MODELS)
 isoskin_cli_test(deform_mannequiny_run 0 ARGS deform ${models}/mannequiny/mannequiny.glb --clip run_root.001
                  --method lbs -o ${tmp}/run.pc2 STDOUT "wrote 20 frames of 12597 vertices" MODELS)
+
+# LBS of glTF models against an independent reference written from the glTF spec in plain
+# Python (its own parser, sampler and skinning): max difference within 1e-4 of the diagonal.
+find_package(Python3 COMPONENTS Interpreter)
+set(reference_cases
+  "fox/Fox.glb|0|7" "fox/Fox.glb|1|13" "fox/Fox.glb|2|7" "cesium_man/cesium_man.gltf|0|13"
+  "mannequiny/mannequiny.glb|5|7" "quaternius_robot/robot.glb|5|13"
+  "simple_skin/simple_skin.gltf|0|7" "rigged_simple/rigged_simple.gltf|0|13")
+foreach(case IN LISTS reference_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 model)
+  list(GET parts 1 clip)
+  list(GET parts 2 frame)
+  get_filename_component(stem ${model} NAME_WE)
+  set(name cli.reference_lbs.${stem}.clip${clip}.frame${frame})
+  if(NOT IS_DIRECTORY "${models}" OR NOT Python3_Interpreter_FOUND)
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: models folder or python3 absent")
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" LABELS cli)
+    continue()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_skin.py
+                   --cli ${cli} --model ${models}/${model} --clip ${clip} --frame ${frame})
+  set_tests_properties(${name} PROPERTIES LABELS cli)
+endforeach()

@@ -1,6 +1,7 @@
 // The importer refuses what it cannot use with a message naming the file and the problem, and
 // never crashes.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -109,6 +110,40 @@ TEST(RigImportBadInput, JointThatDoesNotResolve) {
   o.badJointNode = true;
   const std::string p = test::writeSyntheticGltf((scratch() / "badjoint.gltf").string(), o);
   importError(p);
+}
+
+TEST(RigImportBadInput, SkinWithoutInverseBindMatricesIsRefusedNotACrash) {
+  test::SyntheticGltf o;
+  o.noInverseBind = true;
+  const std::string p = test::writeSyntheticGltf((scratch() / "noibm.gltf").string(), o);
+  EXPECT_NE(importError(p).find("no inverseBindMatrices"), std::string::npos);
+}
+
+TEST(RigImportBadInput, IntegerWeightsAreRefusedNotMisread) {
+  test::SyntheticGltf o;
+  o.byteWeights = true;
+  const std::string p = test::writeSyntheticGltf((scratch() / "byteweights.gltf").string(), o);
+  EXPECT_NE(importError(p).find("normalised integers"), std::string::npos);
+}
+
+TEST(RigImportBadInput, MalformedJson) {
+  const fs::path p = scratch() / "malformed.gltf";
+  std::ofstream(p) << R"({"asset": {"version": "2.0"}, "meshes": [)";
+  EXPECT_NE(importError(p.string()).find("malformed"), std::string::npos);
+}
+
+TEST(RigImportBadInput, StepInterpolationIsReportedAndClipsStillLoad) {
+  for (const char* mode : {"LINEAR", "STEP"}) {
+    test::SyntheticGltf o;
+    o.interpolation = mode;
+    const std::string p = test::writeSyntheticGltf((scratch() / (std::string(mode) + ".gltf")).string(), o);
+    ImportReport report;
+    const Rig rig = importRig(p, report);
+    ASSERT_EQ(rig.clips.size(), 1u);
+    const bool warned = std::any_of(report.warnings.begin(), report.warnings.end(),
+                                    [](const std::string& w) { return w.find("STEP") != std::string::npos; });
+    EXPECT_EQ(warned, std::string(mode) == "STEP") << mode;
+  }
 }
 
 TEST(RigImportBadInput, AnimationFileWithoutMatchingJoints) {

@@ -17,6 +17,9 @@ struct SyntheticGltf {
   bool noSkin = false;          // the mesh node has no skin and no JOINTS/WEIGHTS
   bool zeroWeightVertex = false;// vertex 2's weights are all 0
   bool badJointNode = false;    // the skin names node 99, which does not exist
+  bool noInverseBind = false;   // the skin has no inverseBindMatrices (valid glTF: identity)
+  bool byteWeights = false;     // WEIGHTS_0 is normalised UNSIGNED_BYTE
+  const char* interpolation = nullptr;  // adds a clip turning "tip" with this sampler mode
 };
 
 inline std::string base64(const std::vector<uint8_t>& in) {
@@ -56,30 +59,43 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
   }
   for (int j = 0; j < 2; ++j)  // inverse bind matrices: offset 104
     for (int k = 0; k < 16; ++k) append(b, (k % 5 == 0) ? 1.0f : (k == 13 && j == 1 ? -1.0f : 0.0f));
+  for (float t : {0.0f, 1.0f}) append(b, t);  // key times: offset 232
+  for (float q : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.7071068f, 0.7071068f}) append(b, q);  // 240
   const std::string uri = "data:application/octet-stream;base64," + base64(b);
   std::string attrs = R"("POSITION": 0)";
   if (!o.noSkin) attrs += R"(, "JOINTS_0": 2, "WEIGHTS_0": 3)";
   const std::string skinRef = o.noSkin ? "" : R"(, "skin": 0)";
+  const std::string ibm = o.noInverseBind ? "" : R"(, "inverseBindMatrices": 4)";
+  const std::string weightType = o.byteWeights ? R"(5121, "normalized": true)" : "5126";
+  const std::string anim =
+      o.interpolation == nullptr
+          ? ""
+          : std::string(R"(, "animations": [{"name": "turn", "samplers": [{"input": 5, "output": 6, "interpolation": ")") +
+                o.interpolation + R"("}], "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}])";
   const std::string json = std::string(R"({
   "asset": {"version": "2.0"},
   "scene": 0,
   "scenes": [{"nodes": [0, 1]}],
   "nodes": [{"mesh": 0)") + skinRef + R"(}, {"name": "root", "children": [2]}, {"name": "tip", "translation": [0, 1, 0]}],
   "meshes": [{"primitives": [{"attributes": {)" + attrs + R"(}, "indices": 1}]}],
-  "skins": [{"joints": [1, )" + (o.badJointNode ? "99" : "2") + R"(], "inverseBindMatrices": 4}],
+  "skins": [{"joints": [1, )" + (o.badJointNode ? "99" : "2") + R"(])" + ibm + R"(}],
   "buffers": [{"byteLength": )" + std::to_string(b.size()) + R"(, "uri": ")" + uri + R"("}],
   "bufferViews": [
     {"buffer": 0, "byteOffset": 0, "byteLength": 36},
     {"buffer": 0, "byteOffset": 36, "byteLength": 6},
     {"buffer": 0, "byteOffset": 44, "byteLength": 12},
     {"buffer": 0, "byteOffset": 56, "byteLength": 48},
-    {"buffer": 0, "byteOffset": 104, "byteLength": 128}],
+    {"buffer": 0, "byteOffset": 104, "byteLength": 128},
+    {"buffer": 0, "byteOffset": 232, "byteLength": 8},
+    {"buffer": 0, "byteOffset": 240, "byteLength": 32}],
   "accessors": [
     {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
     {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
     {"bufferView": 2, "componentType": 5121, "count": 3, "type": "VEC4"},
-    {"bufferView": 3, "componentType": 5126, "count": 3, "type": "VEC4"},
-    {"bufferView": 4, "componentType": 5126, "count": 2, "type": "MAT4"}]
+    {"bufferView": 3, "componentType": )" + weightType + R"(, "count": 3, "type": "VEC4"},
+    {"bufferView": 4, "componentType": 5126, "count": 2, "type": "MAT4"},
+    {"bufferView": 5, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
+    {"bufferView": 6, "componentType": 5126, "count": 2, "type": "VEC4"}])" + anim + R"(
 }
 )";
   std::ofstream(path, std::ios::binary) << json;
