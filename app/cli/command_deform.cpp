@@ -53,7 +53,8 @@ Command addDeformCommand(CLI::App& app) {
   return [o]() {
     ImportReport report;
     const Rig rig = loadRig(o->model, o->anims, report);
-    for (const std::string& w : report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const std::string& w : report.warnings)
+      std::fprintf(stderr, "warning: %s\n", w.c_str());
     const AnimationClip* clip = nullptr;
     if (!o->clip.empty()) {
       const int c = rig.findClip(o->clip);
@@ -68,8 +69,8 @@ Command addDeformCommand(CLI::App& app) {
                                                 : FrameRange{};
     const double fps = o->fps;
     const PoseAtFrame poseAt = [&](int frame) {
-      Pose pose = clip != nullptr ? clipPose(rig, *clip, static_cast<float>(frame / fps))
-                                  : restPose(rig);
+      Pose pose =
+          clip != nullptr ? clipPose(rig, *clip, static_cast<float>(frame / fps)) : restPose(rig);
       applyRotations(rig, rotations, pose);
       return pose;
     };
@@ -78,8 +79,8 @@ Command addDeformCommand(CLI::App& app) {
     ProgressLine progress;
     deformSequence(range.frames(), fps, poseAt, *deformer, *sink, progress);
     std::printf("wrote %zu frames of %zu vertices (%s, clip %s) to %s\n", range.frames().size(),
-                rig.vertexCount(), o->method.c_str(), clip ? clip->name.c_str() : "none (rest pose)",
-                sink->describe().c_str());
+                rig.vertexCount(), o->method.c_str(),
+                clip ? clip->name.c_str() : "none (rest pose)", sink->describe().c_str());
     return kOk;
   };
 }

@@ -27,7 +27,8 @@ Command addInfoCommand(CLI::App& app) {
   return [o]() {
     ImportReport report;
     const Rig rig = loadRig(o->model, o->anims, report);
-    const std::string text = o->json ? rigInfoJson(rig, report).dump(2) + "\n" : rigInfoText(rig, report);
+    const std::string text =
+        o->json ? rigInfoJson(rig, report).dump(2) + "\n" : rigInfoText(rig, report);
     std::fputs(text.c_str(), stdout);
     return kOk;
   };

@@ -16,8 +16,8 @@ float smoothstep(float e0, float e1, float x) {
 }
 
 /// A clip that rotates `joint` about `axis` from 0 to `degrees`, keyed every tenth.
-AnimationClip rotationClip(const std::string& name, int joint, const glm::vec3& axis,
-                           float degrees, float seconds) {
+AnimationClip rotationClip(const std::string& name, int joint, const glm::vec3& axis, float degrees,
+                           float seconds) {
   AnimationClip clip;
   clip.name = name;
   clip.duration = seconds;
@@ -38,8 +38,9 @@ AnimationClip rotationClip(const std::string& name, int joint, const glm::vec3& 
 Rig makeArmRig(const ArmRigParams& p) {
   if (!(p.radius > 0.0f) || !(p.length > 0.0f) || p.rings < 2 || p.segments < 3 ||
       !(p.blendWidth > 0.0f) || p.blendWidth > p.length || !(p.clipSeconds > 0.0f))
-    throw InputError("default rig", "invalid arm parameters (radius, length, rings >= 2, "
-                                    "segments >= 3, 0 < blend width <= length, clip seconds > 0)");
+    throw InputError("default rig",
+                     "invalid arm parameters (radius, length, rings >= 2, "
+                     "segments >= 3, 0 < blend width <= length, clip seconds > 0)");
   Rig rig;
   rig.name = "default arm";
   const float elbow = 0.5f * p.length;

@@ -16,20 +16,24 @@ using nlohmann::json;
 
 uint32_t readLE32(const std::string& bytes, size_t at) {
   uint32_t v = 0;
-  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<size_t>(i)]);
+  for (int i = 3; i >= 0; --i)
+    v = (v << 8) | static_cast<unsigned char>(bytes[at + static_cast<size_t>(i)]);
   return v;
 }
 
 /// The JSON text of a .glb (chunk 0) or of a .gltf (the whole file).
 std::string jsonText(const std::string& path, const std::string& bytes) {
   if (bytes.size() < 4 || std::memcmp(bytes.data(), "glTF", 4) != 0) return bytes;
-  if (bytes.size() < 20) throw InputError(path, "cannot read the file: truncated .glb (incomplete header)");
-  if (readLE32(bytes, 4) != 2) throw InputError(path, "cannot read the file: not a glTF 2.0 binary (version " +
-                                                          std::to_string(readLE32(bytes, 4)) + ")");
+  if (bytes.size() < 20)
+    throw InputError(path, "cannot read the file: truncated .glb (incomplete header)");
+  if (readLE32(bytes, 4) != 2)
+    throw InputError(path, "cannot read the file: not a glTF 2.0 binary (version " +
+                               std::to_string(readLE32(bytes, 4)) + ")");
   const uint32_t length = readLE32(bytes, 12);
   if (readLE32(bytes, 16) != 0x4E4F534Au)  // "JSON"
     throw InputError(path, "cannot read the file: malformed .glb (the first chunk is not JSON)");
-  if (20ull + length > bytes.size()) throw InputError(path, "cannot read the file: truncated .glb (the JSON chunk is cut off)");
+  if (20ull + length > bytes.size())
+    throw InputError(path, "cannot read the file: truncated .glb (the JSON chunk is cut off)");
   return bytes.substr(20, length);
 }
 

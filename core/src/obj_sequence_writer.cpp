@@ -42,7 +42,8 @@ void ObjSequenceWriter::write(int frame, const std::vector<glm::vec3>& positions
     out << "o " << mesh.name << "\n";
     for (uint32_t t = mesh.firstTriangle; t < mesh.firstTriangle + mesh.triangleCount; ++t) {
       const glm::uvec3& tri = rig_.triangles[t];
-      const int n = std::snprintf(line, sizeof line, "f %u %u %u\n", tri.x + 1, tri.y + 1, tri.z + 1);
+      const int n =
+          std::snprintf(line, sizeof line, "f %u %u %u\n", tri.x + 1, tri.y + 1, tri.z + 1);
       out.write(line, n);
     }
   }

@@ -16,7 +16,8 @@ void putLE(std::ofstream& out, T value) {
   unsigned char b[4];
   uint32_t u;
   std::memcpy(&u, &value, 4);
-  for (int i = 0; i < 4; ++i) b[i] = static_cast<unsigned char>(u >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    b[i] = static_cast<unsigned char>(u >> (8 * i));
   out.write(reinterpret_cast<const char*>(b), 4);
 }
 

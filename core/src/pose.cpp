@@ -10,7 +10,8 @@ namespace isoskin {
 Pose restPose(const Rig& rig) {
   Pose pose;
   pose.local.reserve(rig.nodes.size());
-  for (const Node& n : rig.nodes) pose.local.push_back(n.restLocal);
+  for (const Node& n : rig.nodes)
+    pose.local.push_back(n.restLocal);
   return pose;
 }
 
@@ -42,7 +43,8 @@ JointRotations parseJointRotations(const Rig& rig, const std::vector<std::string
     if (joint < 0) throw InputError("--rotate", "no joint named '" + spec.substr(0, eq) + "'");
     double deg[3];
     char tail = 0;
-    if (std::sscanf(spec.c_str() + eq + 1, "%lf,%lf,%lf%c", &deg[0], &deg[1], &deg[2], &tail) != 3 ||
+    if (std::sscanf(spec.c_str() + eq + 1, "%lf,%lf,%lf%c", &deg[0], &deg[1], &deg[2], &tail) !=
+            3 ||
         !std::isfinite(deg[0]) || !std::isfinite(deg[1]) || !std::isfinite(deg[2]))
       throw InputError("--rotate", bad);
     const glm::quat q = glm::angleAxis(glm::radians(float(deg[2])), glm::vec3(0, 0, 1)) *
@@ -61,20 +63,23 @@ std::vector<glm::mat4> globalTransforms(const Rig& rig, const Pose& pose) {
                          : node[static_cast<size_t>(parent)] * pose.local[n].matrix();
   }
   std::vector<glm::mat4> g(rig.joints.size());
-  for (size_t j = 0; j < rig.joints.size(); ++j) g[j] = node[static_cast<size_t>(rig.joints[j].node)];
+  for (size_t j = 0; j < rig.joints.size(); ++j)
+    g[j] = node[static_cast<size_t>(rig.joints[j].node)];
   return g;
 }
 
 std::vector<glm::mat4> skinningMatrices(const Rig& rig, const Pose& pose) {
   std::vector<glm::mat4> s = globalTransforms(rig, pose);
-  for (size_t j = 0; j < s.size(); ++j) s[j] = s[j] * rig.joints[j].inverseBind;
+  for (size_t j = 0; j < s.size(); ++j)
+    s[j] = s[j] * rig.joints[j].inverseBind;
   return s;
 }
 
 std::vector<glm::mat4> bindTransforms(const Rig& rig) {
   std::vector<glm::mat4> b;
   b.reserve(rig.joints.size());
-  for (const Joint& j : rig.joints) b.push_back(glm::inverse(j.inverseBind));
+  for (const Joint& j : rig.joints)
+    b.push_back(glm::inverse(j.inverseBind));
   return b;
 }
 

@@ -6,10 +6,10 @@
 #include <map>
 #include <unordered_map>
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "isoskin/default_rig.h"
 #include "isoskin/error.h"
@@ -25,13 +25,15 @@ namespace fs = std::filesystem;
 glm::mat4 toGlm(const aiMatrix4x4& m) {
   glm::mat4 r;
   for (unsigned row = 0; row < 4; ++row)
-    for (unsigned col = 0; col < 4; ++col) r[col][row] = m[row][col];
+    for (unsigned col = 0; col < 4; ++col)
+      r[col][row] = m[row][col];
   return r;
 }
 
 glm::mat4 nodeGlobal(const aiNode* n) {
   glm::mat4 g(1.0f);
-  for (; n != nullptr; n = n->mParent) g = toGlm(n->mTransformation) * g;
+  for (; n != nullptr; n = n->mParent)
+    g = toGlm(n->mTransformation) * g;
   return g;
 }
 
@@ -55,14 +57,16 @@ const aiNode* findJointNode(const aiNode* n, const aiString& name) {
       if (c->mNumMeshes == 0) return c;
       if (withMeshes == nullptr) withMeshes = c;
     }
-    for (unsigned k = c->mNumChildren; k-- > 0;) stack.push_back(c->mChildren[k]);
+    for (unsigned k = c->mNumChildren; k-- > 0;)
+      stack.push_back(c->mChildren[k]);
   }
   return withMeshes;
 }
 
 bool isGltf(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -88,7 +92,8 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path,
   if (isGltf(path)) preflightGltf(path, warnings);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_REMOVE_EMPTY_BONES, false);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // No JoinIdenticalVertices (we weld for topology ourselves and keep the file's vertices) and
   // no LimitBoneWeights (every influence is kept).
   const aiScene* scene = importer.ReadFile(
@@ -148,7 +153,8 @@ bool isStaticChannel(const aiScene& scene, const aiNodeAnim& ch) {
     if (!near(ch.mScalingKeys[k].mValue, scale)) return false;
   for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
     const aiQuaternion& q = ch.mRotationKeys[k].mValue;
-    if (std::abs(q.w * rot.w + q.x * rot.x + q.y * rot.y + q.z * rot.z) < 1.0f - 1e-6f) return false;
+    if (std::abs(q.w * rot.w + q.x * rot.x + q.y * rot.y + q.z * rot.z) < 1.0f - 1e-6f)
+      return false;
   }
   return true;
 }
@@ -158,7 +164,8 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
                                         size_t& matchedChannels) {
   std::vector<AnimationClip> clips;
   std::vector<std::string> taken;
-  for (const AnimationClip& c : rig.clips) taken.push_back(c.name);
+  for (const AnimationClip& c : rig.clips)
+    taken.push_back(c.name);
   matchedChannels = 0;
   for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
     const aiAnimation& anim = *scene.mAnimations[a];
@@ -185,8 +192,8 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
           [](const aiVector3D& v) { return glm::vec3(v.x, v.y, v.z); }, path, clip.name);
       ch.rotation = convertKeys<aiQuatKey, glm::quat>(
           na.mRotationKeys, na.mNumRotationKeys, tps,
-          [](const aiQuaternion& q) { return glm::normalize(glm::quat(q.w, q.x, q.y, q.z)); },
-          path, clip.name);
+          [](const aiQuaternion& q) { return glm::normalize(glm::quat(q.w, q.x, q.y, q.z)); }, path,
+          clip.name);
       for (const auto* tr : {&ch.translation.times, &ch.rotation.times, &ch.scale.times})
         if (!tr->empty()) clip.duration = std::max(clip.duration, tr->back());
       clip.channels.push_back(std::move(ch));
@@ -194,11 +201,13 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
     matchedChannels += clip.channels.size();
     if (!ignored.empty()) {
       std::string names;
-      for (size_t i = 0; i < ignored.size() && i < 4; ++i) names += (i ? ", " : "") + ignored[i];
+      for (size_t i = 0; i < ignored.size() && i < 4; ++i)
+        names += (i ? ", " : "") + ignored[i];
       if (ignored.size() > 4) names += ", ...";
-      report.warnings.push_back("clip '" + clip.name + "': " + std::to_string(ignored.size()) +
-                                " channel(s) move nodes that are not in the skin's hierarchy and are ignored (" +
-                                names + ")");
+      report.warnings.push_back(
+          "clip '" + clip.name + "': " + std::to_string(ignored.size()) +
+          " channel(s) move nodes that are not in the skin's hierarchy and are ignored (" + names +
+          ")");
     }
     clips.push_back(std::move(clip));
   }
@@ -217,7 +226,8 @@ std::unordered_map<const aiNode*, int> collectNodes(const aiScene& scene,
                                                     Rig& rig) {
   std::unordered_map<const aiNode*, int> index;
   for (const JointSource& s : sources)
-    for (const aiNode* n = s.node; n != nullptr && !index.count(n); n = n->mParent) index[n] = -1;
+    for (const aiNode* n = s.node; n != nullptr && !index.count(n); n = n->mParent)
+      index[n] = -1;
   std::vector<const aiNode*> stack{scene.mRootNode};
   while (!stack.empty()) {
     const aiNode* n = stack.back();
@@ -230,7 +240,8 @@ std::unordered_map<const aiNode*, int> collectNodes(const aiScene& scene,
     node.parent = n->mParent != nullptr ? index.at(n->mParent) : -1;
     node.restLocal = Transform::fromMatrix(toGlm(n->mTransformation));
     rig.nodes.push_back(node);
-    for (unsigned c = n->mNumChildren; c-- > 0;) stack.push_back(n->mChildren[c]);
+    for (unsigned c = n->mNumChildren; c-- > 0;)
+      stack.push_back(n->mChildren[c]);
   }
   return index;
 }
@@ -241,7 +252,8 @@ std::vector<Joint> buildJoints(const std::vector<JointSource>& sources,
                                const std::unordered_map<const aiNode*, int>& nodeIndex,
                                std::vector<int>& newIndex) {
   std::unordered_map<const aiNode*, int> index;
-  for (size_t j = 0; j < sources.size(); ++j) index[sources[j].node] = static_cast<int>(j);
+  for (size_t j = 0; j < sources.size(); ++j)
+    index[sources[j].node] = static_cast<int>(j);
   std::vector<Joint> joints(sources.size());
   std::vector<size_t> depth(sources.size(), 0);
   for (size_t j = 0; j < sources.size(); ++j) {
@@ -257,13 +269,17 @@ std::vector<Joint> buildJoints(const std::vector<JointSource>& sources,
     }
   }
   std::vector<size_t> order(joints.size());
-  for (size_t j = 0; j < order.size(); ++j) order[j] = j;
+  for (size_t j = 0; j < order.size(); ++j)
+    order[j] = j;
   bool sorted = true;
-  for (size_t j = 0; j < joints.size(); ++j) sorted = sorted && joints[j].parent < static_cast<int>(j);
+  for (size_t j = 0; j < joints.size(); ++j)
+    sorted = sorted && joints[j].parent < static_cast<int>(j);
   if (!sorted)
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return depth[a] < depth[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return depth[a] < depth[b]; });
   newIndex.assign(order.size(), -1);
-  for (size_t k = 0; k < order.size(); ++k) newIndex[order[k]] = static_cast<int>(k);
+  for (size_t k = 0; k < order.size(); ++k)
+    newIndex[order[k]] = static_cast<int>(k);
   std::vector<Joint> out;
   for (size_t k = 0; k < order.size(); ++k) {
     Joint j = joints[order[k]];
@@ -318,7 +334,8 @@ Rig importRig(const std::string& path, ImportReport& report) {
       if (found != jointByName.end()) {
         const glm::mat4& other = sources[found->second].inverseBind;
         float diff = 0.0f;
-        for (int c = 0; c < 4; ++c) diff = std::max(diff, glm::length(other[c] - ibm[c]));
+        for (int c = 0; c < 4; ++c)
+          diff = std::max(diff, glm::length(other[c] - ibm[c]));
         if (diff > 1e-3f * std::max(1.0f, glm::length(other[3])))
           report.warnings.push_back("joint '" + name +
                                     "' has different bind matrices in different meshes; the "
@@ -365,8 +382,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
     sm.triangleCount = static_cast<uint32_t>(rig.triangles.size()) - sm.firstTriangle;
     for (unsigned b = 0; b < mesh->mNumBones; ++b) {
       const aiBone* bone = mesh->mBones[b];
-      const uint32_t joint =
-          static_cast<uint32_t>(newIndex[jointByName.at(bone->mName.C_Str())]);
+      const uint32_t joint = static_cast<uint32_t>(newIndex[jointByName.at(bone->mName.C_Str())]);
       for (unsigned k = 0; k < bone->mNumWeights; ++k) {
         const aiVertexWeight& vw = bone->mWeights[k];
         if (!std::isfinite(vw.mWeight))
@@ -389,7 +405,8 @@ Rig importRig(const std::string& path, ImportReport& report) {
     w.joints.push_back(in.joint);
     w.weights.push_back(in.weight);
   }
-  for (size_t v = 0; v < rig.vertexCount(); ++v) w.offsets[v + 1] += w.offsets[v];
+  for (size_t v = 0; v < rig.vertexCount(); ++v)
+    w.offsets[v + 1] += w.offsets[v];
 
   const WeightRepair repair = normaliseWeights(w);
   if (repair.verticesWithoutWeight > 0)
@@ -410,7 +427,8 @@ Rig importRig(const std::string& path, ImportReport& report) {
     const size_t n = w.influenceCount(v);
     report.maxInfluences = std::max(report.maxInfluences, n);
     if (n > 4) ++report.verticesOverFourInfluences;
-    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k) ++perJoint[w.joints[k]];
+    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k)
+      ++perJoint[w.joints[k]];
   }
   if (report.verticesOverFourInfluences > 0)
     report.warnings.push_back(std::to_string(report.verticesOverFourInfluences) +
@@ -419,7 +437,8 @@ Rig importRig(const std::string& path, ImportReport& report) {
   std::string idle;
   for (size_t j = 0; j < rig.joints.size(); ++j)
     if (perJoint[j] == 0) {
-      if (report.jointsWithoutVertices++ < 6) idle += (idle.empty() ? "" : ", ") + rig.joints[j].name;
+      if (report.jointsWithoutVertices++ < 6)
+        idle += (idle.empty() ? "" : ", ") + rig.joints[j].name;
     }
   if (report.jointsWithoutVertices > 6) idle += ", ...";
   if (report.jointsWithoutVertices > 0)
@@ -451,7 +470,8 @@ Rig loadRig(const std::string& model, const std::vector<std::string>& animFiles,
   Rig rig = model == "default" ? makeArmRig() : importRig(model, report);
   for (const std::string& file : animFiles) {
     std::vector<AnimationClip> clips = importClips(file, rig, report);
-    for (AnimationClip& c : clips) rig.clips.push_back(std::move(c));
+    for (AnimationClip& c : clips)
+      rig.clips.push_back(std::move(c));
   }
   return rig;
 }

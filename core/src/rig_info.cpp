@@ -20,7 +20,8 @@ nlohmann::json rigInfoJson(const Rig& rig, const ImportReport& report) {
     ++histogram[n];
     maxInfluences = std::max(maxInfluences, n);
     overFour += n > 4 ? 1 : 0;
-    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k) ++carried[w.joints[k]];
+    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k)
+      ++carried[w.joints[k]];
   }
   json j;
   j["name"] = rig.name;
@@ -49,21 +50,23 @@ nlohmann::json rigInfoJson(const Rig& rig, const ImportReport& report) {
     j["clips"].push_back(
         {{"name", c.name}, {"duration_s", c.duration}, {"channels", c.channels.size()}});
   json hist = json::object();
-  for (const auto& [count, vertices] : histogram) hist[std::to_string(count)] = vertices;
-  j["influences"] = {{"max", maxInfluences},
-                     {"mean", rig.vertexCount() ? double(w.joints.size()) / rig.vertexCount() : 0.0},
-                     {"vertices_by_count", hist},
-                     {"over_four", overFour},
-                     {"renormalised_vertices", report.renormalisedVertices},
-                     {"lowest_weight_sum", report.lowestWeightSum}};
+  for (const auto& [count, vertices] : histogram)
+    hist[std::to_string(count)] = vertices;
+  j["influences"] = {
+      {"max", maxInfluences},
+      {"mean", rig.vertexCount() ? double(w.joints.size()) / rig.vertexCount() : 0.0},
+      {"vertices_by_count", hist},
+      {"over_four", overFour},
+      {"renormalised_vertices", report.renormalisedVertices},
+      {"lowest_weight_sum", report.lowestWeightSum}};
   j["warnings"] = report.warnings;
   return j;
 }
 
 namespace {
 
-void printTree(std::ostringstream& out, const Rig& rig, const std::vector<size_t>& carried, int joint,
-               int depth) {
+void printTree(std::ostringstream& out, const Rig& rig, const std::vector<size_t>& carried,
+               int joint, int depth) {
   out << "  " << std::string(static_cast<size_t>(2 * depth), ' ') << rig.joints[joint].name;
   if (carried[joint] == 0) out << "  (no vertices)";
   out << "\n";
@@ -92,7 +95,8 @@ std::string rigInfoText(const Rig& rig, const ImportReport& report) {
     out << " " << count << ":" << vertices.get<size_t>();
   out << "\n\nhierarchy\n";
   std::vector<size_t> carried;
-  for (const auto& jt : j["joints"]) carried.push_back(jt["weighted_vertices"].get<size_t>());
+  for (const auto& jt : j["joints"])
+    carried.push_back(jt["weighted_vertices"].get<size_t>());
   for (size_t r = 0; r < rig.joints.size(); ++r)
     if (rig.joints[r].parent < 0) printTree(out, rig, carried, static_cast<int>(r), 0);
   out << "\nclips\n";
@@ -105,7 +109,8 @@ std::string rigInfoText(const Rig& rig, const ImportReport& report) {
   }
   if (!report.warnings.empty()) {
     out << "\nwarnings\n";
-    for (const std::string& w : report.warnings) out << "  " << w << "\n";
+    for (const std::string& w : report.warnings)
+      out << "  " << w << "\n";
   }
   return out.str();
 }

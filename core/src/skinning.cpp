@@ -32,7 +32,8 @@ glm::dmat3 polarRotation(glm::dmat3 a) {
   for (int it = 0; it < 50; ++it) {
     const glm::dmat3 next = 0.5 * (r + glm::transpose(glm::inverse(r)));
     double change = 0.0;
-    for (int c = 0; c < 3; ++c) change = std::max(change, glm::length(next[c] - r[c]));
+    for (int c = 0; c < 3; ++c)
+      change = std::max(change, glm::length(next[c] - r[c]));
     r = next;
     if (change < 1e-12) break;
   }

@@ -38,7 +38,8 @@ std::vector<glm::uvec3> weldedTriangles(const Rig& rig) {
   std::vector<glm::uvec3> t;
   t.reserve(rig.triangles.size());
   const auto& map = rig.welding.toWelded;
-  for (const glm::uvec3& tri : rig.triangles) t.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
+  for (const glm::uvec3& tri : rig.triangles)
+    t.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
   return t;
 }
 

@@ -39,10 +39,12 @@ void registerModel(const std::string& name, const std::string& file) {
   ImportReport report;
   rigs.push_back(std::make_unique<Rig>(importRig(path, report)));
   const Rig* rig = rigs.back().get();
-  benchmark::RegisterBenchmark(("lbs/" + name).c_str(), [rig](benchmark::State& s) { run(s, *rig, false); })
+  benchmark::RegisterBenchmark(("lbs/" + name).c_str(),
+                               [rig](benchmark::State& s) { run(s, *rig, false); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
-  benchmark::RegisterBenchmark(("dqs/" + name).c_str(), [rig](benchmark::State& s) { run(s, *rig, true); })
+  benchmark::RegisterBenchmark(("dqs/" + name).c_str(),
+                               [rig](benchmark::State& s) { run(s, *rig, true); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
 }

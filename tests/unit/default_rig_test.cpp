@@ -26,7 +26,8 @@ TEST(DefaultRig, TrianglesFaceOutward) {
   const Rig rig = makeArmRig();
   double volume = 0.0;  // divergence theorem: positive for outward orientation
   for (const glm::uvec3& t : rig.triangles) {
-    const glm::dvec3 a(rig.restPositions[t.x]), b(rig.restPositions[t.y]), c(rig.restPositions[t.z]);
+    const glm::dvec3 a(rig.restPositions[t.x]), b(rig.restPositions[t.y]),
+        c(rig.restPositions[t.z]);
     volume += glm::dot(a, glm::cross(b, c)) / 6.0;
   }
   // A 32-gon prism of circumradius 1 and height 10.

@@ -17,8 +17,9 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("isoskin_test_" + name + "_" +
-                                                  std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path d = fs::temp_directory_path() /
+                     ("isoskin_test_" + name + "_" +
+                      std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

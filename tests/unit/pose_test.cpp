@@ -22,7 +22,8 @@ TEST(Pose, RestPoseOfTheArmIsItsBindPose) {
   const Rig rig = makeArmRig();
   for (const glm::mat4& s : skinningMatrices(rig, restPose(rig)))
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) EXPECT_NEAR(s[c][r], c == r ? 1.0f : 0.0f, 1e-6f);
+      for (int r = 0; r < 4; ++r)
+        EXPECT_NEAR(s[c][r], c == r ? 1.0f : 0.0f, 1e-6f);
 }
 
 TEST(Pose, ClipPoseAtTheEndMatchesExplicitRotation) {
@@ -35,8 +36,8 @@ TEST(Pose, ClipPoseAtTheEndMatchesExplicitRotation) {
 
 TEST(Pose, RotationSpecErrorsNameTheProblem) {
   const Rig rig = makeArmRig();
-  for (const char* bad : {"knee=1,2,3", "elbow=1,2", "elbow=1,2,x", "=1,2,3", "elbow", "elbow=1,2,3,4",
-                          "elbow=nan,0,0"}) {
+  for (const char* bad : {"knee=1,2,3", "elbow=1,2", "elbow=1,2,x", "=1,2,3", "elbow",
+                          "elbow=1,2,3,4", "elbow=nan,0,0"}) {
     try {
       parseJointRotations(rig, {bad});
       ADD_FAILURE() << "accepted " << bad;

@@ -30,7 +30,8 @@ std::string importError(const std::string& path) {
   try {
     importRig(path, report);
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << "message lacks the file: " << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos)
+        << "message lacks the file: " << e.what();
     return e.what();
   }
   ADD_FAILURE() << "imported " << path << " without an error";
@@ -38,7 +39,8 @@ std::string importError(const std::string& path) {
 }
 
 TEST(RigImportBadInput, MissingFile) {
-  EXPECT_NE(importError((scratch() / "does_not_exist.glb").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(importError((scratch() / "does_not_exist.glb").string()).find("no such file"),
+            std::string::npos);
 }
 
 TEST(RigImportBadInput, EmptyFile) {
@@ -56,7 +58,8 @@ TEST(RigImportBadInput, RandomBytes) {
   for (const char* ext : {".glb", ".gltf", ".fbx", ".dae", ".bin"}) {
     const fs::path p = scratch() / (std::string("random") + ext);
     std::ofstream out(p, std::ios::binary);
-    for (int i = 0; i < 4096; ++i) out.put(static_cast<char>(rng() & 0xff));
+    for (int i = 0; i < 4096; ++i)
+      out.put(static_cast<char>(rng() & 0xff));
     out.close();
     EXPECT_NE(importError(p.string()).find("cannot read"), std::string::npos) << ext;
   }
@@ -136,12 +139,14 @@ TEST(RigImportBadInput, StepInterpolationIsReportedAndClipsStillLoad) {
   for (const char* mode : {"LINEAR", "STEP"}) {
     test::SyntheticGltf o;
     o.interpolation = mode;
-    const std::string p = test::writeSyntheticGltf((scratch() / (std::string(mode) + ".gltf")).string(), o);
+    const std::string p =
+        test::writeSyntheticGltf((scratch() / (std::string(mode) + ".gltf")).string(), o);
     ImportReport report;
     const Rig rig = importRig(p, report);
     ASSERT_EQ(rig.clips.size(), 1u);
-    const bool warned = std::any_of(report.warnings.begin(), report.warnings.end(),
-                                    [](const std::string& w) { return w.find("STEP") != std::string::npos; });
+    const bool warned =
+        std::any_of(report.warnings.begin(), report.warnings.end(),
+                    [](const std::string& w) { return w.find("STEP") != std::string::npos; });
     EXPECT_EQ(warned, std::string(mode) == "STEP") << mode;
   }
 }
@@ -153,13 +158,15 @@ TEST(RigImportBadInput, AnimationFileWithoutMatchingJoints) {
     loadRig("default", {test::modelPath("fox/Fox.glb")}, report);
     ADD_FAILURE() << "bound Fox's clips to the arm";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no animation channel names a joint"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no animation channel names a joint"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(RigImportBadInput, FileWithoutMesh) {
   ISOSKIN_REQUIRE_MODELS();
-  EXPECT_NE(importError(test::modelPath("pab_generic_man/crossarms.fbx")).find("no mesh"), std::string::npos);
+  EXPECT_NE(importError(test::modelPath("pab_generic_man/crossarms.fbx")).find("no mesh"),
+            std::string::npos);
 }
 
 }  // namespace

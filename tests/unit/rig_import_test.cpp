@@ -7,8 +7,8 @@
 #include <cmath>
 #include <functional>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "isoskin/pose.h"
 #include "isoskin/skinning.h"
@@ -19,11 +19,11 @@ namespace {
 
 struct Expected {
   const char* file;
-  size_t vertices;   // glTF: POSITION count; FBX/COLLADA: Assimp's count without joining
+  size_t vertices;  // glTF: POSITION count; FBX/COLLADA: Assimp's count without joining
   size_t triangles;
   size_t joints;
   size_t clips;
-  size_t welded;     // ours, by position: V - E + F = 2 for the closed ones
+  size_t welded;  // ours, by position: V - E + F = 2 for the closed ones
 };
 
 const Expected kModels[] = {
@@ -40,7 +40,9 @@ const Expected kModels[] = {
     {"mannequiny/mannequiny.glb", 12597, 13832, 45, 10, 7136},
 };
 
-void PrintTo(const Expected& e, std::ostream* os) { *os << e.file; }
+void PrintTo(const Expected& e, std::ostream* os) {
+  *os << e.file;
+}
 
 class ModelImport : public ::testing::TestWithParam<Expected> {};
 
@@ -54,8 +56,7 @@ double maxEdgeStretch(const Rig& rig, const std::vector<glm::vec3>& posed) {
     for (int e = 0; e < 3; ++e) {
       const uint32_t a = t[e], b = t[(e + 1) % 3];
       const double rest = glm::distance(rig.restPositions[a], rig.restPositions[b]);
-      if (rest > shortest)
-        worst = std::max(worst, glm::distance(posed[a], posed[b]) / rest);
+      if (rest > shortest) worst = std::max(worst, glm::distance(posed[a], posed[b]) / rest);
     }
   return worst;
 }
@@ -73,7 +74,8 @@ TEST_P(ModelImport, CountsMatchTheSourceFiles) {
   std::printf("%s: %zu vertices (%u welded), %zu triangles, %zu joints, %zu clips\n", e.file,
               rig.vertexCount(), rig.welding.weldedCount, rig.triangles.size(), rig.joints.size(),
               rig.clips.size());
-  for (const std::string& w : report.warnings) std::printf("  warning: %s\n", w.c_str());
+  for (const std::string& w : report.warnings)
+    std::printf("  warning: %s\n", w.c_str());
 }
 
 TEST_P(ModelImport, WeightsSumToOneAndPosesStayWhole) {
@@ -84,7 +86,8 @@ TEST_P(ModelImport, WeightsSumToOneAndPosesStayWhole) {
   const SparseWeights& w = rig.weights;
   for (size_t v = 0; v < rig.vertexCount(); ++v) {
     float sum = 0.0f;
-    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k) sum += w.weights[k];
+    for (uint32_t k = w.offsets[v]; k < w.offsets[v + 1]; ++k)
+      sum += w.weights[k];
     ASSERT_NEAR(sum, 1.0f, 1e-5f) << "vertex " << v;
   }
   // The bind pose (identity skinning) gives the rest positions exactly.
@@ -97,12 +100,14 @@ TEST_P(ModelImport, WeightsSumToOneAndPosesStayWhole) {
   for (const AnimationClip& clip : rig.clips) {
     for (float s : {0.0f, 0.37f, 0.71f, 1.0f}) {
       std::vector<glm::vec3> lbs, dqs;
-      const std::vector<glm::mat4> m = skinningMatrices(rig, clipPose(rig, clip, s * clip.duration));
+      const std::vector<glm::mat4> m =
+          skinningMatrices(rig, clipPose(rig, clip, s * clip.duration));
       skinLbs(rig, m, lbs);
       skinDqs(rig, m, dqs);
       const double stretch = maxEdgeStretch(rig, dqs);
       EXPECT_LT(stretch, 8.0) << clip.name << " at " << s;
-      for (const glm::vec3& p : lbs) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z)) << clip.name;
+      for (const glm::vec3& p : lbs)
+        ASSERT_TRUE(std::isfinite(p.x + p.y + p.z)) << clip.name;
     }
   }
 }
@@ -128,7 +133,8 @@ TEST(RigImport, RestPoseIsTheBindPoseUpToOneGlobalTransform) {
     float worst = 0.0f;
     for (const glm::mat4& m : s)
       for (int c = 0; c < 4; ++c)
-        worst = std::max(worst, glm::length(m[c] - s[0][c]) / (c == 3 ? rig.boundingDiagonal() : 1.0f));
+        worst =
+            std::max(worst, glm::length(m[c] - s[0][c]) / (c == 3 ? rig.boundingDiagonal() : 1.0f));
     std::printf("%s: rest-pose skinning matrices differ by %.3g\n", e.file, worst);
     EXPECT_LT(worst, 1e-4f) << e.file;
   }
@@ -154,7 +160,8 @@ TEST(RigImport, ReadsEveryInfluenceNotJustTheFirstFour) {
   // JOINTS_0..2 / WEIGHTS_0..2 as stored (read independently of Assimp): 10, 5, 4 and 5
   // non-zero weights, and every one of the 10 joints is used.
   std::vector<uint32_t> counts;
-  for (size_t v = 0; v < 4; ++v) counts.push_back(rig.weights.influenceCount(v));
+  for (size_t v = 0; v < 4; ++v)
+    counts.push_back(rig.weights.influenceCount(v));
   EXPECT_EQ(counts, (std::vector<uint32_t>{10, 5, 4, 5}));
   EXPECT_EQ(report.maxInfluences, 10u);
   EXPECT_EQ(report.jointsWithoutVertices, 0u);
@@ -181,8 +188,9 @@ TEST(RigImport, PabMeshPosesByClipsFromItsAnimationFiles) {
     EXPECT_NEAR(rig.clips[c].duration, expected[c], 1e-3f) << rig.clips[c].name;
     // Every bone is driven, and so is Hips, the node above them that carries the body's motion.
     EXPECT_GE(rig.clips[c].channels.size(), 54u) << rig.clips[c].name;
-    EXPECT_TRUE(std::any_of(rig.clips[c].channels.begin(), rig.clips[c].channels.end(),
-                            [&](const NodeChannel& ch) { return rig.nodes[ch.node].name == "Hips"; }));
+    EXPECT_TRUE(
+        std::any_of(rig.clips[c].channels.begin(), rig.clips[c].channels.end(),
+                    [&](const NodeChannel& ch) { return rig.nodes[ch.node].name == "Hips"; }));
   }
   // crossarms bends the elbows by 82-94 degrees: the forearm's local rotation changes that much.
   const int fore = rig.findNode("LeftForeArm");
@@ -215,8 +223,10 @@ std::vector<int> canonicalOrder(const Rig& rig) {
     std::vector<int> kids;
     for (size_t c = 0; c < n; ++c)
       if (rig.joints[c].parent == j) kids.push_back(static_cast<int>(c));
-    std::stable_sort(kids.begin(), kids.end(), [&](int a, int b) { return subtree[a] > subtree[b]; });
-    for (int k : kids) walk(k);
+    std::stable_sort(kids.begin(), kids.end(),
+                     [&](int a, int b) { return subtree[a] > subtree[b]; });
+    for (int k : kids)
+      walk(k);
   };
   for (size_t r = 0; r < n; ++r)
     if (rig.joints[r].parent < 0) walk(static_cast<int>(r));
@@ -232,7 +242,8 @@ TEST(RigImport, CesiumManGltfAndColladaShareOneSkeleton) {
   // Topology: the parent structure is the same under the canonical orders.
   const std::vector<int> og = canonicalOrder(gltf), od = canonicalOrder(dae);
   std::vector<int> rankG(og.size()), rankD(od.size());
-  for (size_t i = 0; i < og.size(); ++i) rankG[og[i]] = static_cast<int>(i), rankD[od[i]] = static_cast<int>(i);
+  for (size_t i = 0; i < og.size(); ++i)
+    rankG[og[i]] = static_cast<int>(i), rankD[od[i]] = static_cast<int>(i);
   for (size_t i = 0; i < og.size(); ++i) {
     const int pg = gltf.joints[og[i]].parent, pd = dae.joints[od[i]].parent;
     EXPECT_EQ(pg < 0 ? -1 : rankG[pg], pd < 0 ? -1 : rankD[pd]) << "joint " << i;
@@ -243,7 +254,8 @@ TEST(RigImport, CesiumManGltfAndColladaShareOneSkeleton) {
   const std::vector<glm::mat4> bg = bindTransforms(gltf), bd = bindTransforms(dae);
   Eigen::Matrix3Xd a(3, og.size()), b(3, od.size());
   for (size_t i = 0; i < og.size(); ++i)
-    for (int k = 0; k < 3; ++k) a(k, i) = bg[og[i]][3][k], b(k, i) = bd[od[i]][3][k];
+    for (int k = 0; k < 3; ++k)
+      a(k, i) = bg[og[i]][3][k], b(k, i) = bd[od[i]][3][k];
   const Eigen::Matrix4d t = Eigen::umeyama(b, a, true);
   double worst = 0.0;
   for (size_t i = 0; i < og.size(); ++i) {

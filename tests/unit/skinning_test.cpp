@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "isoskin/default_rig.h"
 #include "isoskin/pose.h"
@@ -20,7 +20,8 @@ std::vector<glm::vec3> skin(const Rig& rig, const Pose& pose, bool dqs) {
 /// Mean distance from the z axis of the arm's elbow ring (ring 40, at z = 5).
 double elbowRingRadius(const std::vector<glm::vec3>& p) {
   double r = 0.0;
-  for (size_t i = 40 * 32; i < 41 * 32; ++i) r += std::hypot(p[i].x, p[i].y);
+  for (size_t i = 40 * 32; i < 41 * 32; ++i)
+    r += std::hypot(p[i].x, p[i].y);
   return r / 32.0;
 }
 
@@ -47,14 +48,16 @@ TEST(Skinning, SingleInfluenceVerticesMoveRigidly) {
   for (size_t v = 0; v < rig.vertexCount(); ++v) {
     if (w.influenceCount(v) != 1) continue;
     ++single;
-    const glm::vec3 rigid = glm::vec3(s[w.joints[w.offsets[v]]] * glm::vec4(rig.restPositions[v], 1));
+    const glm::vec3 rigid =
+        glm::vec3(s[w.joints[w.offsets[v]]] * glm::vec4(rig.restPositions[v], 1));
     EXPECT_EQ(lbs[v], rigid);
     // LBS and DQS agree for single influences (float rounding of the dual quaternion only).
     EXPECT_NEAR(glm::length(dqs[v] - rigid), 0.0f, 1e-5f) << "vertex " << v;
   }
   EXPECT_GT(single, 2000u);
   // Rigid: distances between single-influence vertices of one bone are kept.
-  EXPECT_NEAR(glm::distance(lbs[2593], lbs[80 * 32]), glm::distance(rig.restPositions[2593], rig.restPositions[80 * 32]), 1e-5f);
+  EXPECT_NEAR(glm::distance(lbs[2593], lbs[80 * 32]),
+              glm::distance(rig.restPositions[2593], rig.restPositions[80 * 32]), 1e-5f);
 }
 
 TEST(Skinning, TwistAt180CollapsesLbsButNotDqs) {

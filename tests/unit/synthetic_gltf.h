@@ -13,12 +13,12 @@
 namespace isoskin::test {
 
 struct SyntheticGltf {
-  bool nanPosition = false;     // vertex 1's x is NaN
-  bool noSkin = false;          // the mesh node has no skin and no JOINTS/WEIGHTS
-  bool zeroWeightVertex = false;// vertex 2's weights are all 0
-  bool badJointNode = false;    // the skin names node 99, which does not exist
-  bool noInverseBind = false;   // the skin has no inverseBindMatrices (valid glTF: identity)
-  bool byteWeights = false;     // WEIGHTS_0 is normalised UNSIGNED_BYTE
+  bool nanPosition = false;       // vertex 1's x is NaN
+  bool noSkin = false;            // the mesh node has no skin and no JOINTS/WEIGHTS
+  bool zeroWeightVertex = false;  // vertex 2's weights are all 0
+  bool badJointNode = false;      // the skin names node 99, which does not exist
+  bool noInverseBind = false;     // the skin has no inverseBindMatrices (valid glTF: identity)
+  bool byteWeights = false;       // WEIGHTS_0 is normalised UNSIGNED_BYTE
   const char* interpolation = nullptr;  // adds a clip turning "tip" with this sampler mode
 };
 
@@ -50,17 +50,23 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   for (int i = 0; i < 9; ++i)
     append(b, (o.nanPosition && i == 3) ? std::numeric_limits<float>::quiet_NaN() : pos[i]);
-  for (uint16_t i : {0, 1, 2, 0}) append(b, i);  // 3 indices + padding to 4 bytes: offset 36
-  for (int v = 0; v < 3; ++v)                    // JOINTS_0 u8 x4: offset 44
-    for (uint8_t j : {uint8_t(0), uint8_t(1), uint8_t(0), uint8_t(0)}) append(b, j);
-  for (int v = 0; v < 3; ++v) {                  // WEIGHTS_0 float x4: offset 56
+  for (uint16_t i : {0, 1, 2, 0})
+    append(b, i);              // 3 indices + padding to 4 bytes: offset 36
+  for (int v = 0; v < 3; ++v)  // JOINTS_0 u8 x4: offset 44
+    for (uint8_t j : {uint8_t(0), uint8_t(1), uint8_t(0), uint8_t(0)})
+      append(b, j);
+  for (int v = 0; v < 3; ++v) {  // WEIGHTS_0 float x4: offset 56
     const bool zero = o.zeroWeightVertex && v == 2;
-    for (float w : {zero ? 0.0f : 0.75f, zero ? 0.0f : 0.25f, 0.0f, 0.0f}) append(b, w);
+    for (float w : {zero ? 0.0f : 0.75f, zero ? 0.0f : 0.25f, 0.0f, 0.0f})
+      append(b, w);
   }
   for (int j = 0; j < 2; ++j)  // inverse bind matrices: offset 104
-    for (int k = 0; k < 16; ++k) append(b, (k % 5 == 0) ? 1.0f : (k == 13 && j == 1 ? -1.0f : 0.0f));
-  for (float t : {0.0f, 1.0f}) append(b, t);  // key times: offset 232
-  for (float q : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.7071068f, 0.7071068f}) append(b, q);  // 240
+    for (int k = 0; k < 16; ++k)
+      append(b, (k % 5 == 0) ? 1.0f : (k == 13 && j == 1 ? -1.0f : 0.0f));
+  for (float t : {0.0f, 1.0f})
+    append(b, t);  // key times: offset 232
+  for (float q : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.7071068f, 0.7071068f})
+    append(b, q);  // 240
   const std::string uri = "data:application/octet-stream;base64," + base64(b);
   std::string attrs = R"("POSITION": 0)";
   if (!o.noSkin) attrs += R"(, "JOINTS_0": 2, "WEIGHTS_0": 3)";
@@ -70,16 +76,23 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
   const std::string anim =
       o.interpolation == nullptr
           ? ""
-          : std::string(R"(, "animations": [{"name": "turn", "samplers": [{"input": 5, "output": 6, "interpolation": ")") +
-                o.interpolation + R"("}], "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}])";
-  const std::string json = std::string(R"({
+          : std::string(
+                R"(, "animations": [{"name": "turn", "samplers": [{"input": 5, "output": 6, "interpolation": ")") +
+                o.interpolation +
+                R"("}], "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}])";
+  const std::string json =
+      std::string(R"({
   "asset": {"version": "2.0"},
   "scene": 0,
   "scenes": [{"nodes": [0, 1]}],
-  "nodes": [{"mesh": 0)") + skinRef + R"(}, {"name": "root", "children": [2]}, {"name": "tip", "translation": [0, 1, 0]}],
-  "meshes": [{"primitives": [{"attributes": {)" + attrs + R"(}, "indices": 1}]}],
-  "skins": [{"joints": [1, )" + (o.badJointNode ? "99" : "2") + R"(])" + ibm + R"(}],
-  "buffers": [{"byteLength": )" + std::to_string(b.size()) + R"(, "uri": ")" + uri + R"("}],
+  "nodes": [{"mesh": 0)") +
+      skinRef + R"(}, {"name": "root", "children": [2]}, {"name": "tip", "translation": [0, 1, 0]}],
+  "meshes": [{"primitives": [{"attributes": {)" +
+      attrs + R"(}, "indices": 1}]}],
+  "skins": [{"joints": [1, )" +
+      (o.badJointNode ? "99" : "2") + R"(])" + ibm + R"(}],
+  "buffers": [{"byteLength": )" +
+      std::to_string(b.size()) + R"(, "uri": ")" + uri + R"("}],
   "bufferViews": [
     {"buffer": 0, "byteOffset": 0, "byteLength": 36},
     {"buffer": 0, "byteOffset": 36, "byteLength": 6},
@@ -92,10 +105,12 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
     {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
     {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
     {"bufferView": 2, "componentType": 5121, "count": 3, "type": "VEC4"},
-    {"bufferView": 3, "componentType": )" + weightType + R"(, "count": 3, "type": "VEC4"},
+    {"bufferView": 3, "componentType": )" +
+      weightType + R"(, "count": 3, "type": "VEC4"},
     {"bufferView": 4, "componentType": 5126, "count": 2, "type": "MAT4"},
     {"bufferView": 5, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
-    {"bufferView": 6, "componentType": 5126, "count": 2, "type": "VEC4"}])" + anim + R"(
+    {"bufferView": 6, "componentType": 5126, "count": 2, "type": "VEC4"}])" +
+      anim + R"(
 }
 )";
   std::ofstream(path, std::ios::binary) << json;

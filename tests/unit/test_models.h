@@ -9,19 +9,23 @@
 
 namespace isoskin::test {
 
-inline std::string modelsDir() { return ISOSKIN_MODELS_DIR; }
+inline std::string modelsDir() {
+  return ISOSKIN_MODELS_DIR;
+}
 
 inline std::string modelPath(const std::string& relative) {
   return (std::filesystem::path(modelsDir()) / relative).string();
 }
 
-inline bool haveModels() { return std::filesystem::is_directory(modelsDir()); }
+inline bool haveModels() {
+  return std::filesystem::is_directory(modelsDir());
+}
 
 }  // namespace isoskin::test
 
-#define ISOSKIN_REQUIRE_MODELS()                                                     \
-  do {                                                                               \
-    if (!::isoskin::test::haveModels())                                              \
+#define ISOSKIN_REQUIRE_MODELS()                                                      \
+  do {                                                                                \
+    if (!::isoskin::test::haveModels())                                               \
       GTEST_SKIP() << "shared models folder absent: " << ::isoskin::test::modelsDir() \
-                   << " (set ISOSKIN_MODELS_DIR)";                                   \
+                   << " (set ISOSKIN_MODELS_DIR)";                                    \
   } while (0)

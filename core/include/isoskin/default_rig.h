@@ -10,13 +10,13 @@ namespace isoskin {
 
 struct ArmRigParams {
   float radius = 1.0f;
-  float length = 10.0f;       // shoulder at z = 0, elbow at z = length/2, wrist at z = length
-  int rings = 81;             // ring k at z = length * k / (rings - 1)
-  int segments = 32;          // vertices per ring
-  float blendWidth = 2.0f;    // weights blend by smoothstep over z in elbow -+ blendWidth/2
-  float bendDegrees = 120.0f; // clip "bend": elbow about +x from 0 to this
-  float twistDegrees = 180.0f;// clip "twist": forearm about its own axis (+z) from 0 to this
-  float clipSeconds = 2.0f;   // duration of each clip; keys every tenth of it
+  float length = 10.0f;         // shoulder at z = 0, elbow at z = length/2, wrist at z = length
+  int rings = 81;               // ring k at z = length * k / (rings - 1)
+  int segments = 32;            // vertices per ring
+  float blendWidth = 2.0f;      // weights blend by smoothstep over z in elbow -+ blendWidth/2
+  float bendDegrees = 120.0f;   // clip "bend": elbow about +x from 0 to this
+  float twistDegrees = 180.0f;  // clip "twist": forearm about its own axis (+z) from 0 to this
+  float clipSeconds = 2.0f;     // duration of each clip; keys every tenth of it
 };
 
 /// Vertices: ring k, segment i at index k * segments + i (angle 2 pi i / segments), then the

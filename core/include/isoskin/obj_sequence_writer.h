@@ -10,7 +10,8 @@ namespace isoskin {
 
 class ObjSequenceWriter : public FrameSink {
  public:
-  ObjSequenceWriter(std::string pattern, const Rig& rig) : pattern_(std::move(pattern)), rig_(rig) {}
+  ObjSequenceWriter(std::string pattern, const Rig& rig)
+      : pattern_(std::move(pattern)), rig_(rig) {}
   void begin(size_t vertexCount, const std::vector<int>& frames, double fps) override;
   void write(int frame, const std::vector<glm::vec3>& positions) override;
   void commit() override {}

@@ -71,7 +71,7 @@ struct Rig {
   std::vector<Joint> joints;             // parents before children
   SparseWeights weights;                 // one row per rest position
   std::vector<AnimationClip> clips;
-  std::vector<SourceMesh> meshes;        // the map back to the file's layout
+  std::vector<SourceMesh> meshes;  // the map back to the file's layout
   Welding welding;
 
   size_t vertexCount() const { return restPositions.size(); }

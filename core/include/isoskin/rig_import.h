@@ -17,8 +17,8 @@ struct ImportReport {
   size_t maxInfluences = 0;
   size_t verticesOverFourInfluences = 0;
   size_t jointsWithoutVertices = 0;
-  size_t skippedMeshes = 0;   // meshes without skin
-  size_t ignoredChannels = 0; // animation channels that name no joint
+  size_t skippedMeshes = 0;    // meshes without skin
+  size_t ignoredChannels = 0;  // animation channels that name no joint
 };
 
 /// Reads a skinned model. Several skinned meshes are merged into one (Rig::meshes maps back),

@@ -14,8 +14,8 @@ namespace isoskin {
 void skinLbs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
 
 /// DQS (Kavan et al. 2008, "Geometric skinning with approximate dual quaternion blending").
-/// Each S_j is split by polar decomposition (Higham's iteration) into a rigid part, blended as unit dual
-/// quaternions with the hemisphere sign fix (each flipped to the side of the vertex's first
+/// Each S_j is split by polar decomposition (Higham's iteration) into a rigid part, blended as unit
+/// dual quaternions with the hemisphere sign fix (each flipped to the side of the vertex's first
 /// influence), and a scale/shear part blended linearly and applied first (the paper's
 /// two-phase scheme). For rigid S_j this is plain DQS.
 void skinDqs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);

@@ -8,9 +8,9 @@
 namespace isoskin {
 
 struct WeightRepair {
-  size_t renormalised = 0;       // vertices whose weights did not sum to 1 (|sum - 1| > 1e-4)
-  float lowestSum = 1.0f;        // the smallest sum found before renormalising
-  size_t droppedNonPositive = 0; // zero or negative influences removed
+  size_t renormalised = 0;        // vertices whose weights did not sum to 1 (|sum - 1| > 1e-4)
+  float lowestSum = 1.0f;         // the smallest sum found before renormalising
+  size_t droppedNonPositive = 0;  // zero or negative influences removed
   size_t verticesWithoutWeight = 0;
   size_t firstVertexWithoutWeight = 0;
 };
