@@ -87,46 +87,31 @@ TEST(RigImportBadInput, SyntheticFileImportsWhenSound) {
   EXPECT_EQ(rig.joints.size(), 2u);
 }
 
-TEST(RigImportBadInput, NaNPosition) {
-  test::SyntheticGltf o;
-  o.nanPosition = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "nan.gltf").string(), o);
-  EXPECT_NE(importError(p).find("NaN"), std::string::npos);
-}
-
-TEST(RigImportBadInput, NoSkin) {
-  test::SyntheticGltf o;
-  o.noSkin = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "noskin.gltf").string(), o);
-  EXPECT_NE(importError(p).find("no skin"), std::string::npos);
-}
-
-TEST(RigImportBadInput, VertexWithoutWeight) {
-  test::SyntheticGltf o;
-  o.zeroWeightVertex = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "noweight.gltf").string(), o);
-  EXPECT_NE(importError(p).find("no skin weight"), std::string::npos);
-}
-
-TEST(RigImportBadInput, JointThatDoesNotResolve) {
-  test::SyntheticGltf o;
-  o.badJointNode = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "badjoint.gltf").string(), o);
-  importError(p);
-}
-
-TEST(RigImportBadInput, SkinWithoutInverseBindMatricesIsRefusedNotACrash) {
-  test::SyntheticGltf o;
-  o.noInverseBind = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "noibm.gltf").string(), o);
-  EXPECT_NE(importError(p).find("no inverseBindMatrices"), std::string::npos);
-}
-
-TEST(RigImportBadInput, IntegerWeightsAreRefusedNotMisread) {
-  test::SyntheticGltf o;
-  o.byteWeights = true;
-  const std::string p = test::writeSyntheticGltf((scratch() / "byteweights.gltf").string(), o);
-  EXPECT_NE(importError(p).find("normalised integers"), std::string::npos);
+TEST(RigImportBadInput, SyntheticDefectsAreRefusedWithTheirCause) {
+  struct Case {
+    const char* file;
+    void (*defect)(test::SyntheticGltf&);
+    const char* message;
+  };
+  const Case cases[] = {
+      {"nan.gltf", [](test::SyntheticGltf& o) { o.nanPosition = true; }, "NaN"},
+      {"noskin.gltf", [](test::SyntheticGltf& o) { o.noSkin = true; }, "no skin"},
+      {"noweight.gltf", [](test::SyntheticGltf& o) { o.zeroWeightVertex = true; },
+       "no skin weight"},
+      {"badjoint.gltf", [](test::SyntheticGltf& o) { o.badJointNode = true; }, "cannot read"},
+      // Valid glTF that Assimp 5.2 would crash on (no matrices) or misread (integer weights).
+      {"noibm.gltf", [](test::SyntheticGltf& o) { o.noInverseBind = true; },
+       "no inverseBindMatrices"},
+      {"byteweights.gltf", [](test::SyntheticGltf& o) { o.byteWeights = true; },
+       "normalised integers"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    test::SyntheticGltf o;
+    c.defect(o);
+    const std::string p = test::writeSyntheticGltf((scratch() / c.file).string(), o);
+    EXPECT_NE(importError(p).find(c.message), std::string::npos);
+  }
 }
 
 TEST(RigImportBadInput, MalformedJson) {
