@@ -52,6 +52,7 @@ void ObjSequenceWriter::write(int frame, const std::vector<glm::vec3>& positions
 
 std::string ObjSequenceWriter::describe() const {
   if (frames_.empty()) return pattern_;
+  if (frames_.size() == 1) return fileName(pattern_, frames_.front(), width_);
   return fileName(pattern_, frames_.front(), width_) + " .. " +
          fileName(pattern_, frames_.back(), width_) + " (" + std::to_string(frames_.size()) +
          " files)";
