@@ -8,6 +8,7 @@ add_library(isoskin_core
   src/frame_range.cpp
   src/frame_sink.cpp
   src/gltf_preflight.cpp
+  src/hrbf.cpp
   src/obj_sequence_writer.cpp
   src/pc2_writer.cpp
   src/pose.cpp

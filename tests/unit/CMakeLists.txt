@@ -6,6 +6,7 @@ add_executable(isoskin_unit_tests
   default_rig_test.cpp
   frame_range_test.cpp
   frame_sink_test.cpp
+  hrbf_test.cpp
   pose_test.cpp
   rig_import_bad_input_test.cpp
   rig_import_test.cpp
