@@ -2,6 +2,7 @@
 add_library(isoskin_core
   src/animation.cpp
   src/atomic_file.cpp
+  src/bones.cpp
   src/default_rig.cpp
   src/deform_sequence.cpp
   src/deformer.cpp

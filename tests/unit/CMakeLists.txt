@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(isoskin_unit_tests
   animation_test.cpp
+  bones_test.cpp
   default_rig_test.cpp
   frame_range_test.cpp
   frame_sink_test.cpp
