@@ -43,6 +43,7 @@ std::vector<Bone> computeBones(const Rig& rig) {
     if (rig.joints[j].parent >= 0) subtree[static_cast<size_t>(rig.joints[j].parent)] += subtree[j];
 
   const std::vector<glm::mat4> bind = bindTransforms(rig);
+  const float diagonal = rig.boundingDiagonal();
   std::vector<Bone> bones;
   for (size_t j = 0; j < n; ++j) {
     if (carried[j] == 0) continue;
@@ -57,7 +58,7 @@ std::vector<Bone> computeBones(const Rig& rig) {
         child = static_cast<int>(c);
     const glm::vec3 childPos =
         child >= 0 ? glm::vec3(bind[static_cast<size_t>(child)][3]) : bone.start;
-    if (child >= 0 && glm::distance(childPos, bone.start) > 1e-6f * rig.boundingDiagonal()) {
+    if (child >= 0 && glm::distance(childPos, bone.start) > 1e-6f * diagonal) {
       bone.end = childPos;
     } else {
       // A leaf: it ends where its vertices end along the parent-to-joint direction.
@@ -70,7 +71,7 @@ std::vector<Bone> computeBones(const Rig& rig) {
       for (size_t id = 0; id < welded.size(); ++id)
         if (dominant[id] == static_cast<int>(j))
           reach = std::max(reach, glm::dot(welded[id] - bone.start, dir));
-      bone.end = bone.start + std::max(reach, 1e-3f * rig.boundingDiagonal()) * dir;
+      bone.end = bone.start + std::max(reach, 1e-3f * diagonal) * dir;
     }
     bones.push_back(bone);
   }
