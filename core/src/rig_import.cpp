@@ -139,7 +139,7 @@ Track<T> convertKeys(const Key* keys, unsigned count, double tps, Convert conver
 /// True when every key of the channel equals its node's rest transform: such a channel changes
 /// nothing and can be dropped without a word.
 bool isStaticChannel(const aiScene& scene, const aiNodeAnim& ch) {
-  const aiNode* node = scene.mRootNode->FindNode(ch.mNodeName);
+  const aiNode* node = findJointNode(scene.mRootNode, ch.mNodeName);
   if (node == nullptr) return false;
   aiVector3D scale, pos;
   aiQuaternion rot;

@@ -1,7 +1,6 @@
 #include "isoskin/weld.h"
 
 #include <cmath>
-#include <cstring>
 #include <unordered_map>
 
 namespace isoskin {
