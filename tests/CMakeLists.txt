@@ -1,3 +1,4 @@
+add_subdirectory(layout)
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(bench)

@@ -2,11 +2,12 @@
 
 #include <cstdio>
 
-#include "isoskin/error.h"
-#include "isoskin/field_io.h"
-#include "isoskin/frame_range.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/base/error.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/io/frame_range.h"
+#include "isoskin/rig/rig_import.h"
 
 namespace isoskin::cli {
 
@@ -58,7 +59,7 @@ BakedFields fieldsFor(const Rig& rig, const ImplicitSkinningParams& params,
                       const std::string& fieldsPath, Progress& progress) {
   if (!fieldsPath.empty()) return loadFieldsFor(fieldsPath, rig);
   std::vector<std::string> warnings;
-  BakedFields fields = bakeImplicitFields(rig, params, progress, &warnings);
+  BakedFields fields = fitAndBakeFields(rig, params, progress, &warnings);
   printWarnings(warnings);
   return fields;
 }

@@ -8,11 +8,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "isoskin/animation.h"
-#include "isoskin/bone_field.h"
-#include "isoskin/params.h"
-#include "isoskin/progress.h"
-#include "isoskin/rig.h"
+#include "isoskin/base/params.h"
+#include "isoskin/base/progress.h"
+#include "isoskin/fields/bone_field.h"
+#include "isoskin/rig/animation.h"
+#include "isoskin/rig/rig.h"
 
 namespace isoskin::cli {
 

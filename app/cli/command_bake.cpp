@@ -6,13 +6,13 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/bone_samples.h"
-#include "isoskin/error.h"
-#include "isoskin/field_bake.h"
-#include "isoskin/field_io.h"
-#include "isoskin/params.h"
-#include "isoskin/rest_fit.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/base/error.h"
+#include "isoskin/base/params.h"
+#include "isoskin/fields/bone_samples.h"
+#include "isoskin/fields/field_bake.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/fields/rest_fit.h"
+#include "isoskin/rig/rig_import.h"
 #include "progress_line.h"
 
 namespace isoskin::cli {

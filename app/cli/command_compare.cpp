@@ -9,12 +9,12 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/error.h"
-#include "isoskin/field_io.h"
-#include "isoskin/frame_range.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/quality_metrics.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/base/error.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/io/frame_range.h"
+#include "isoskin/quality/quality_metrics.h"
+#include "isoskin/rig/rig_import.h"
 #include "progress_line.h"
 
 namespace isoskin::cli {

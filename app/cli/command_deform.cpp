@@ -5,12 +5,12 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/deform_sequence.h"
-#include "isoskin/error.h"
-#include "isoskin/frame_range.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/params.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/base/error.h"
+#include "isoskin/base/params.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/io/frame_range.h"
+#include "isoskin/rig/rig_import.h"
+#include "isoskin/skinning/deform_sequence.h"
 #include "progress_line.h"
 
 namespace isoskin::cli {

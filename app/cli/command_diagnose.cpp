@@ -7,12 +7,12 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/atomic_file.h"
-#include "isoskin/correction_report.h"
-#include "isoskin/error.h"
-#include "isoskin/field_io.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/params.h"
+#include "isoskin/base/error.h"
+#include "isoskin/base/params.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/implicit/correction_report.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/io/atomic_file.h"
 #include "progress_line.h"
 #include "render_common.h"
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "isoskin/rig_import.h"
-#include "isoskin/rig_info.h"
+#include "isoskin/rig/rig_import.h"
+#include "isoskin/rig/rig_info.h"
 
 namespace isoskin::cli {
 

@@ -4,9 +4,9 @@
 #include <vector>
 
 #include "commands.h"
-#include "isoskin/error.h"
-#include "isoskin/field_io.h"
-#include "isoskin/iso_surface.h"
+#include "isoskin/base/error.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/fields/iso_surface.h"
 
 namespace isoskin::cli {
 

@@ -10,11 +10,12 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/error.h"
-#include "isoskin/field_bake.h"
-#include "isoskin/field_io.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/params.h"
+#include "isoskin/base/error.h"
+#include "isoskin/base/params.h"
+#include "isoskin/fields/field_bake.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/ui/offscreen.h"
 #include "isoskin/ui/rig_scene.h"
 #include "isoskin/ui/scene.h"
@@ -130,7 +131,7 @@ Command addRenderCommand(CLI::App& app) {
       } else {
         std::vector<std::string> warnings;
         baked = std::make_unique<BakedFields>(
-            bakeImplicitFields(posed.rig, params, noProgress(), fields ? nullptr : &warnings));
+            fitAndBakeFields(posed.rig, params, noProgress(), fields ? nullptr : &warnings));
         printWarnings(warnings);
       }
       if (fields && layers[ui::Layer::IsoSurfaces]) ui::addIsoSurfaces(*fields, *baked);

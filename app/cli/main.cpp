@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "commands.h"
-#include "isoskin/error.h"
+#include "isoskin/base/error.h"
 
 int main(int argc, char** argv) {
   using namespace isoskin::cli;

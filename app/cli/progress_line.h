@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "isoskin/progress.h"
+#include "isoskin/base/progress.h"
 
 namespace isoskin::cli {
 

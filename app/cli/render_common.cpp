@@ -7,8 +7,8 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/error.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/base/error.h"
+#include "isoskin/rig/rig_import.h"
 #include "isoskin/ui/offscreen.h"
 
 namespace isoskin::cli {

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "isoskin/pose.h"
-#include "isoskin/rig.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rig.h"
 #include "isoskin/ui/render_backend.h"
 
 namespace isoskin::cli {

@@ -11,9 +11,10 @@
 
 #include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/error.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/params.h"
+#include "isoskin/base/error.h"
+#include "isoskin/base/params.h"
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/ui/figure3.h"
 #include "isoskin/ui/offscreen.h"
 #include "isoskin/ui/rig_scene.h"
@@ -81,7 +82,7 @@ Command addPlotCommand(CLI::App& app) {
       ImplicitSkinningParams params = loadParamsOption(o->params);
       if (o->resolution > 0) params.field.resolution = o->resolution;
       validateParams(params, o->params.empty() ? "parameters" : o->params);
-      ImplicitDeformer deformer(posed.rig, bakeImplicitFields(posed.rig, params), params);
+      ImplicitDeformer deformer(posed.rig, fitAndBakeFields(posed.rig, params), params);
       std::vector<glm::vec3> positions;
       deformer.deform(posed.pose, positions);
       for (const Correction& c : deformer.lastCorrections())

@@ -9,9 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "isoskin/default_rig.h"
-#include "isoskin/field_bake.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/fields/field_bake.h"
+#include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/rig_import.h"
 
 namespace {
 

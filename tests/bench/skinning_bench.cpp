@@ -18,12 +18,13 @@
 #include <tbb/global_control.h>
 #include <unistd.h>
 
-#include "isoskin/default_rig.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/pose.h"
-#include "isoskin/rig_import.h"
-#include "isoskin/skinning.h"
-#include "isoskin/subdivide.h"
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rig_import.h"
+#include "isoskin/rig/subdivide.h"
+#include "isoskin/skinning/skinning.h"
 
 namespace {
 
@@ -52,7 +53,7 @@ void runImplicit(benchmark::State& state, const Rig& rig) {
   std::unique_ptr<ImplicitDeformer>& d = deformers[&rig];
   if (!d) {
     const ImplicitSkinningParams params;
-    d = std::make_unique<ImplicitDeformer>(rig, bakeImplicitFields(rig, params), params);
+    d = std::make_unique<ImplicitDeformer>(rig, fitAndBakeFields(rig, params), params);
   }
   const AnimationClip* clip = rig.clips.empty() ? nullptr : &rig.clips.front();
   std::vector<glm::vec3> out;

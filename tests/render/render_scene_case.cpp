@@ -13,10 +13,10 @@
 #include <cstring>
 #include <string>
 
-#include "isoskin/animation.h"
-#include "isoskin/default_rig.h"
-#include "isoskin/error.h"
-#include "isoskin/pose.h"
+#include "isoskin/base/error.h"
+#include "isoskin/rig/animation.h"
+#include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/pose.h"
 #include "isoskin/ui/offscreen.h"
 #include "isoskin/ui/rig_scene.h"
 #include "isoskin/ui/scene.h"

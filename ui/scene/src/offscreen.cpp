@@ -13,7 +13,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkWindowToImageFilter.h>
 
-#include "isoskin/error.h"
+#include "isoskin/base/error.h"
 
 namespace isoskin::ui {
 

@@ -5,7 +5,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderingOpenGLConfigure.h>
 
-#include "isoskin/error.h"
+#include "isoskin/base/error.h"
 
 #ifdef VTK_USE_X
 #include <vtkXOpenGLRenderWindow.h>

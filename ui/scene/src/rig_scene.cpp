@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <memory>
 
-#include "isoskin/bones.h"
-#include "isoskin/deformer.h"
-#include "isoskin/iso_surface.h"
+#include "isoskin/fields/bones.h"
+#include "isoskin/fields/iso_surface.h"
+#include "isoskin/skinning/deformer.h"
 
 namespace isoskin::ui {
 

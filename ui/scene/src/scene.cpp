@@ -32,7 +32,7 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "isoskin/error.h"
+#include "isoskin/base/error.h"
 
 namespace isoskin::ui {
 

@@ -2,9 +2,9 @@
 
 #include <chrono>
 
-#include "isoskin/error.h"
-#include "isoskin/field_bake.h"
-#include "isoskin/iso_surface.h"
+#include "isoskin/base/error.h"
+#include "isoskin/fields/field_bake.h"
+#include "isoskin/fields/iso_surface.h"
 
 namespace isoskin::ui {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "isoskin/bone_field.h"
-#include "isoskin/implicit_deformer.h"
-#include "isoskin/params.h"
-#include "isoskin/progress.h"
-#include "isoskin/rig.h"
+#include "isoskin/base/params.h"
+#include "isoskin/base/progress.h"
+#include "isoskin/fields/bone_field.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/rig/rig.h"
 #include "isoskin/ui/rig_scene.h"
 
 namespace isoskin::ui {

@@ -34,10 +34,10 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "bake_job.h"
-#include "isoskin/default_rig.h"
-#include "isoskin/deformer.h"
-#include "isoskin/pose.h"
-#include "isoskin/rig_import.h"
+#include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rig_import.h"
+#include "isoskin/skinning/deformer.h"
 #include "panels.h"
 #include "vtk_views.h"
 

@@ -5,7 +5,7 @@
 
 #include <QWidget>
 
-#include "isoskin/params.h"
+#include "isoskin/base/params.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "isoskin/bone_field.h"
-#include "isoskin/bone_samples.h"
-#include "isoskin/pose.h"
-#include "isoskin/rig.h"
+#include "isoskin/fields/bone_field.h"
+#include "isoskin/fields/bone_samples.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rig.h"
 #include "isoskin/ui/scene_input.h"
 
 namespace isoskin::ui {

@@ -11,8 +11,8 @@
 
 #include <glm/glm.hpp>
 
-#include "isoskin/correction.h"
-#include "isoskin/iso_surface.h"
+#include "isoskin/fields/iso_surface.h"
+#include "isoskin/implicit/correction.h"
 
 namespace isoskin::ui {
 

@@ -9,8 +9,8 @@
 #include <QMainWindow>
 #include <QStringList>
 
-#include "isoskin/correction.h"
-#include "isoskin/params.h"
+#include "isoskin/base/params.h"
+#include "isoskin/implicit/correction.h"
 #include "isoskin/ui/scene_input.h"
 
 class QAction;

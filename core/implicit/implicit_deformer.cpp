@@ -1,0 +1,446 @@
+#include "isoskin/implicit/implicit_deformer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "isoskin/base/error.h"
+#include "isoskin/fields/bones.h"
+#include "isoskin/rig/vertex_normals.h"
+#include "isoskin/rig/weld.h"
+#include "isoskin/skinning/skinning.h"
+
+namespace isoskin {
+namespace {
+
+constexpr size_t kGrain = 256;
+
+template <class Body>
+void forEachWelded(size_t n, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t w = r.begin(); w != r.end(); ++w)
+                        body(w);
+                    });
+}
+
+/// The same with per-thread state: body(w, local), local = threads.local() fetched once per
+/// block.
+template <class Threads, class Body>
+void forEachWelded(size_t n, Threads& threads, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      auto& local = threads.local();
+                      for (size_t w = r.begin(); w != r.end(); ++w)
+                        body(w, local);
+                    });
+}
+
+bool sticky(StopReason s) {
+  return s == StopReason::Contact || s == StopReason::FlatGradient ||
+         s == StopReason::MaxIterations;
+}
+
+}  // namespace
+
+struct ImplicitDeformer::Threads {
+  struct Local {
+    GlobalField::Evaluator eval;
+    std::vector<uint16_t> candidates;
+  };
+  explicit Threads(const GlobalField& field)
+      : local([&field] {
+          return Local{GlobalField::Evaluator(field), {}};
+        }) {}
+  tbb::enumerable_thread_specific<Local> local;
+};
+
+/// One welded vertex during a frame.
+struct ImplicitDeformer::State {
+  double f = 0.0;            // global field at the current position (when `cached`)
+  glm::dvec3 grad{0.0};      // its gradient, posed
+  glm::dvec3 prevGrad{0.0};  // gradient at the previous march step
+  bool hasPrev = false;
+  bool cached = false;
+  bool active = true;  // marching has not stopped for good this frame
+  StopReason stop = StopReason::Converged;
+  uint16_t iterations = 0;
+  float smoothing = 0.0f;  // weight of the contact smoothing
+};
+
+ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
+                                   const ImplicitSkinningParams& params)
+    : rig_(rig), params_(params), fields_(std::make_unique<BakedFields>(std::move(fields))) {
+  validateParams(params_, "parameters");
+  field_ = std::make_unique<GlobalField>(rig, *fields_, params_.composition);
+  for (const auto& [joint, op] : params_.composition.jointOperators) {
+    if (rig.findJoint(joint) < 0)
+      throw InputError("parameters", "composition.joint_operators names '" + joint +
+                                         "', which is not a joint of '" + rig.name + "'");
+    field_->setJointOperator(rig, joint, op);
+  }
+  threads_ = std::make_unique<Threads>(*field_);
+
+  const size_t n = rig.welding.weldedCount;
+  representative_ = weldedRepresentatives(rig);
+  const std::vector<glm::vec3> restF = weldedRestPositions(rig);
+  const std::vector<glm::dvec3> rest(restF.begin(), restF.end());
+  iso_ = restIsoValues(*field_, rest);
+
+  // Step lengths scale with the radius of the vertex's dominant bone (or the largest radius
+  // when no ancestor of its dominant joint has a field).
+  double largest = 0.0;
+  for (const BoneField& b : fields_->bones)
+    largest = std::max(largest, b.info().radius);
+  if (!(largest > 0.0)) largest = 0.01 * rig.boundingDiagonal();
+  const std::vector<int> dominant = dominantJoints(rig);
+  radius_.assign(n, largest);
+  for (size_t w = 0; w < n; ++w) {
+    const int bone = dominant[w] < 0 ? -1 : field_->boneOfJoint(dominant[w]);
+    if (bone >= 0) radius_[w] = fields_->bones[static_cast<size_t>(bone)].info().radius;
+  }
+
+  // Rest tangent planes: the field's gradient where it is not flat (the plane the relaxation
+  // will use when posed), the mesh normal elsewhere.
+  const std::vector<glm::uvec3> triangles = weldedTriangles(rig);
+  const std::vector<glm::vec3> meshNormals = vertexNormals(restF, triangles);
+  std::vector<glm::dvec3> normals(n);
+  GlobalField::Evaluator eval(*field_);
+  for (size_t w = 0; w < n; ++w) {
+    const GlobalSample s = eval.evaluate(rest[w]);
+    const double g = glm::length(s.gradient);
+    if (g > params_.correction.flatGradient / radius_[w]) {
+      normals[w] = -s.gradient / g;  // outward
+    } else {
+      const glm::dvec3 m(meshNormals[w]);
+      normals[w] = glm::length(m) > 0.0 ? glm::normalize(m) : glm::dvec3(0, 0, 1);
+    }
+  }
+  rings_ = meanValueWeights(rest, triangles, normals);
+  home_.resize(n);
+  for (size_t w = 0; w < n; ++w)
+    home_[w] = eval.evaluate(rest[w]).bone;
+}
+
+ImplicitDeformer::~ImplicitDeformer() = default;
+
+std::vector<double> ImplicitDeformer::restIso() const {
+  std::vector<double> out(rig_.vertexCount());
+  for (size_t v = 0; v < out.size(); ++v)
+    out[v] = iso_[rig_.welding.toWelded[v]];
+  return out;
+}
+
+void ImplicitDeformer::deform(const Pose& pose, std::vector<glm::vec3>& out) {
+  deformSkinning(skinningMatrices(rig_, pose), out);
+}
+
+void ImplicitDeformer::march(std::vector<State>& state, int round) {
+  const CorrectionParams& c = params_.correction;
+  const double cosContact = std::cos(glm::radians(c.contactDegrees));
+  const double cosOppose = std::cos(glm::radians(c.penetrationDegrees));
+  const bool lastRound = round + 1 == c.rounds;
+  forEachWelded(state.size(), threads_->local, [&](size_t w, Threads::Local& local) {
+    State& s = state[w];
+    if (!s.active) return;
+    const double iso = iso_[w];
+    const double maxStep = c.stepClamp * radius_[w];
+    const double flat = c.flatGradient / radius_[w];
+    const double gap = c.contactGap * radius_[w];
+    glm::dvec3 p = positions_[w];
+    field_->candidates(p, (c.stepsPerRound + 1) * maxStep, local.candidates);
+    auto eval = [&](const glm::dvec3& x) { return local.eval.evaluate(x, local.candidates); };
+    GlobalSample at = eval(p);
+    glm::dvec3 prevP = p;      // the position of the previous step
+    GlobalSample atPrev = at;  // and the field there
+    auto turned = [&](const glm::dvec3& grad) {
+      return glm::dot(grad, s.prevGrad) <
+             cosContact * std::sqrt(glm::dot(grad, grad) * glm::dot(s.prevGrad, s.prevGrad));
+    };
+    // Interpenetration: another bone's field exceeds the vertex's own one where their gradients
+    // oppose (a crease, or two bones that are not neighbours). The vertex belongs on the contact
+    // surface f_own = f_other, on its own side: Newton steps on f_other - f_own to zero, then
+    // the gap. Returns false (and leaves p) when this is not a contact.
+    const int home = home_[w];
+    auto inContact = [&](glm::dvec3& x, GlobalSample& atX) {
+      if (home < 0 || atX.bone < 0 || atX.bone == home) return false;
+      const size_t other = static_cast<size_t>(atX.bone);
+      FieldSample own = local.eval.boneField(static_cast<size_t>(home), x);
+      FieldSample oth = local.eval.boneField(other, x);
+      if (!(oth.value > own.value) || !(glm::length(own.gradient) > flat) ||
+          glm::dot(own.gradient, oth.gradient) >=
+              cosOppose * glm::length(own.gradient) * glm::length(oth.gradient))
+        return false;
+      glm::dvec3 y = x;
+      for (int k = 0; k < c.stepsPerRound; ++k) {
+        const double dv = oth.value - own.value;
+        const glm::dvec3 dg = oth.gradient - own.gradient;
+        const double dg2 = glm::dot(dg, dg);
+        if (std::abs(dv) < c.epsilon || !(dg2 > flat * flat)) break;
+        glm::dvec3 d = (-dv / dg2) * dg;
+        const double len = glm::length(d);
+        if (len > maxStep) d *= maxStep / len;
+        y += d;
+        own = local.eval.boneField(static_cast<size_t>(home), y);
+        oth = local.eval.boneField(other, y);
+      }
+      const glm::dvec3 dg = oth.gradient - own.gradient;
+      if (glm::length(dg) > 0.0) y -= gap * glm::normalize(dg);  // towards the own side
+      x = y;
+      atX = eval(x);
+      return true;
+    };
+    bool stopped = false;
+    for (int step = 0; step < c.stepsPerRound; ++step) {
+      const double r = iso - at.value;
+      if (std::abs(r) < c.epsilon) {
+        s.stop = StopReason::Converged;
+        stopped = true;
+        break;
+      }
+      const double g2 = glm::dot(at.gradient, at.gradient);
+      if (!(std::sqrt(g2) > flat)) {
+        s.stop = StopReason::FlatGradient;
+        stopped = true;
+        break;
+      }
+      if (inContact(p, at)) {
+        s.stop = StopReason::Contact;
+        stopped = true;
+        break;
+      }
+      if (s.hasPrev && turned(at.gradient)) {
+        // The gradient turned: the last step crossed into another bone's surface. Go back to
+        // the last point before the turn (bisection on the segment), so the vertex stays on its
+        // own side of the contact surface and the two sides of a crease do not cross.
+        glm::dvec3 a = prevP, b = p;
+        GlobalSample atA = atPrev, atB = at;
+        for (int k = 0; k < c.bisectionSteps; ++k) {
+          const glm::dvec3 m = 0.5 * (a + b);
+          const GlobalSample atM = eval(m);
+          if (turned(atM.gradient)) {
+            b = m;
+            atB = atM;
+          } else {
+            a = m;
+            atA = atM;
+          }
+        }
+        // Of the two sides of the turn, keep the one where the vertex's own bone (the one
+        // that dominated it at rest) gives the field: a vertex that started inside the other
+        // bone has just come out of it, one that started outside must not go in.
+        // Either way it keeps a small gap to the contact surface, so the two sides of a
+        // crease do not touch.
+        const bool before = atA.bone == home_[w] || atB.bone != home_[w];
+        const double moved = glm::length(p - prevP);  // 0 when the turn is at a round's start
+        const glm::dvec3 along = moved > 0.0 ? (p - prevP) / moved : glm::dvec3(0.0);
+        p = before ? a - gap * along : b + gap * along;
+        at = eval(p);
+        s.stop = StopReason::Contact;
+        stopped = true;
+        break;
+      }
+      if (s.iterations >= c.maxIterations) {
+        s.stop = StopReason::MaxIterations;
+        stopped = true;
+        break;
+      }
+      // p += sigma (iso - f) grad f / |grad f|^2 (grad f points inward: f < iso moves in).
+      glm::dvec3 d = (c.sigma * r / g2) * at.gradient;
+      const double len = glm::length(d);
+      if (len > maxStep) d *= maxStep / len;
+      const glm::dvec3 q = p + d;
+      const GlobalSample atQ = eval(q);
+      ++s.iterations;
+      s.prevGrad = at.gradient;
+      s.hasPrev = true;
+      prevP = p;
+      atPrev = at;
+      const double rq = iso - atQ.value;
+      if ((rq < 0.0) != (r < 0.0) && rq != 0.0) {
+        // The iso value lies between p and q: bisection, keeping the end nearest to it.
+        glm::dvec3 a = p, b = q;
+        double ra = r;
+        GlobalSample best = std::abs(rq) < std::abs(r) ? atQ : at;
+        glm::dvec3 bestP = std::abs(rq) < std::abs(r) ? q : p;
+        for (int k = 0; k < c.bisectionSteps; ++k) {
+          const glm::dvec3 m = 0.5 * (a + b);
+          const GlobalSample atM = eval(m);
+          const double rm = iso - atM.value;
+          if (std::abs(rm) < std::abs(iso - best.value)) {
+            best = atM;
+            bestP = m;
+          }
+          if ((rm < 0.0) == (ra < 0.0)) {
+            a = m;
+            ra = rm;
+          } else {
+            b = m;
+          }
+        }
+        p = bestP;
+        at = best;
+        continue;
+      }
+      if (std::abs(rq) > std::abs(r)) {
+        s.stop = StopReason::WorseStep;  // stay where it was
+        stopped = true;
+        break;
+      }
+      p = q;
+      at = atQ;
+    }
+    if (!stopped) s.stop = StopReason::MaxIterations;
+    // Contact, flat gradients and the iteration limit end the vertex's march for this frame; a
+    // converged vertex rests until the relaxation moves it; a worse step tries again next round.
+    if (s.stop == StopReason::Converged ||
+        (sticky(s.stop) &&
+         (s.stop != StopReason::MaxIterations || lastRound || s.iterations >= c.maxIterations)))
+      s.active = false;
+    positions_[w] = p;
+    s.f = at.value;
+    s.grad = at.gradient;
+    s.cached = true;
+  });
+}
+
+void ImplicitDeformer::relax(std::vector<State>& state) {
+  const OneRingWeights& rw = rings_;
+  scratch_.resize(positions_.size());
+  const double epsilon = params_.correction.epsilon;
+  forEachWelded(state.size(), [&](size_t w) {
+    State& s = state[w];
+    const glm::dvec3 p = positions_[w];
+    scratch_[w] = p;
+    // Vertices on their iso value (mu < 4 epsilon there) stay, and so do the ones whose march
+    // has ended for this frame (contact, flat gradient, iteration limit).
+    if ((sticky(s.stop) && !s.active) || !s.cached || std::abs(s.f - iso_[w]) < epsilon) return;
+    const double e = std::abs(s.f - iso_[w]) - 1.0;
+    const double mu = std::clamp(1.0 - e * e * e * e, 0.0, 1.0);
+    const double g = glm::length(s.grad);
+    if (!(mu > 0.0) || !(g > 0.0) || rw.offsets[w] == rw.offsets[w + 1]) return;
+    // Centroid of the one-ring projected on the tangent plane: the tangential part of
+    // sum_j w_j (p_j - p) (the weights sum to 1).
+    glm::dvec3 c(0.0);
+    for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
+      c += rw.weights[k] * (positions_[rw.ids[k]] - p);
+    const glm::dvec3 n = s.grad / g;
+    c -= glm::dot(c, n) * n;
+    scratch_[w] = p + mu * c;
+    s.cached = false;
+    s.active = true;  // marches again from where the relaxation put it
+  });
+  positions_.swap(scratch_);
+}
+
+void ImplicitDeformer::smoothContacts(std::vector<State>& state) {
+  const CorrectionParams& c = params_.correction;
+  const OneRingWeights& rw = rings_;
+  const size_t n = state.size();
+  bool any = false;
+  std::vector<float> weight(n), next(n);
+  for (size_t w = 0; w < n; ++w) {
+    weight[w] = state[w].stop == StopReason::Contact ? 1.0f : 0.0f;
+    any = any || weight[w] > 0.0f;
+  }
+  if (!any || c.smoothingIterations == 0) return;
+  // Diffuse the weights: each ring away from the contact gets half its neighbour's weight.
+  for (int ring = 0; ring < c.smoothingRings; ++ring) {
+    forEachWelded(n, [&](size_t w) {
+      float m = weight[w];
+      for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
+        m = std::max(m, 0.5f * weight[rw.ids[k]]);
+      next[w] = m;
+    });
+    weight.swap(next);
+  }
+  scratch_.resize(n);
+  for (int it = 0; it < c.smoothingIterations; ++it) {
+    forEachWelded(n, [&](size_t w) {
+      const glm::dvec3 p = positions_[w];
+      const uint32_t b = rw.offsets[w], e = rw.offsets[w + 1];
+      if (weight[w] == 0.0f || b == e) {
+        scratch_[w] = p;
+        return;
+      }
+      glm::dvec3 mean(0.0);
+      for (uint32_t k = b; k < e; ++k)
+        mean += positions_[rw.ids[k]];
+      mean /= static_cast<double>(e - b);
+      scratch_[w] = p + 0.5 * static_cast<double>(weight[w]) * (mean - p);
+    });
+    positions_.swap(scratch_);
+  }
+  // The smoothing shrinks what it moves; the vertices around the contact that had converged
+  // march back to their iso value (a plain Laplacian alone lost 5% of the Fox's volume).
+  for (size_t w = 0; w < n; ++w) {
+    if (weight[w] == 0.0f) continue;
+    State& s = state[w];
+    s.cached = false;
+    if (s.stop == StopReason::Converged) s.active = true;
+  }
+  march(state, c.rounds - 1);
+}
+
+void ImplicitDeformer::deformSkinning(const std::vector<glm::mat4>& skinning,
+                                      std::vector<glm::vec3>& out) {
+  std::vector<glm::vec3> base;
+  (params_.correction.base == BaseMethod::Dqs ? skinDqs : skinLbs)(rig_, skinning, base);
+  correct(skinning, base, out);
+}
+
+void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
+                               const std::vector<glm::vec3>& start, std::vector<glm::vec3>& out) {
+  const CorrectionParams& c = params_.correction;
+  if (start.size() != rig_.vertexCount())
+    throw std::invalid_argument("ImplicitDeformer::correct: one start position per vertex");
+  base_ = start;
+  field_->setPose(skinning);
+  const size_t n = representative_.size();
+  positions_.resize(n);
+  for (size_t w = 0; w < n; ++w)
+    positions_[w] = glm::dvec3(base_[representative_[w]]);
+
+  std::vector<State> state(n);
+  // A vertex whose rest iso value is near 0 or 1 lies where t_r saturates: the field is flat
+  // there and says nothing about where the skin belongs, so it keeps its base position.
+  for (size_t w = 0; w < n; ++w)
+    if (std::abs(iso_[w] - 0.5) > c.isoBand) {
+      state[w].active = false;
+      state[w].stop = StopReason::FlatGradient;
+    }
+  for (int round = 0; round < c.rounds; ++round) {
+    march(state, round);
+    if (round + 1 < c.rounds && c.relaxation) relax(state);
+  }
+  smoothContacts(state);
+
+  // The final residuals, where the smoothing moved a vertex after its last evaluation.
+  forEachWelded(n, threads_->local, [&](size_t w, Threads::Local& local) {
+    State& s = state[w];
+    if (s.cached) return;
+    s.f = local.eval.value(positions_[w]);
+    s.cached = true;
+  });
+
+  out.resize(rig_.vertexCount());
+  corrections_.resize(rig_.vertexCount());
+  for (size_t v = 0; v < out.size(); ++v) {
+    const uint32_t w = rig_.welding.toWelded[v];
+    const State& s = state[w];
+    out[v] = glm::vec3(positions_[w]);
+    Correction& r = corrections_[v];
+    r.displacement = out[v] - base_[v];
+    r.magnitude = glm::length(r.displacement);
+    r.iterations = s.iterations;
+    r.stop = s.stop;
+    r.residual = static_cast<float>(std::abs(s.f - iso_[w]));
+  }
+}
+
+}  // namespace isoskin

@@ -1,0 +1,30 @@
+#pragma once
+// Baked fields as one .vdb file (DESIGN.md "Baking"): per bone a FloatGrid "<bone>.f" (f, fog
+// volume) and a Vec3SGrid "<bone>.grad" (grad f, model rest frame), both placed in the model's
+// rest frame by their transforms, so Houdini, Blender and vdb_print read them as they are.
+// Metadata: per grid isoskin_bone, isoskin_field ("f" or "grad"), isoskin_joint, isoskin_radius,
+// isoskin_rest_transform (bone-local to model, column vectors: translation in the last
+// column), isoskin_voxel_size, isoskin_bone_start/end, isoskin_box_min/max (bone-local),
+// the fit's figures; per file isoskin_model, isoskin_params (JSON) and isoskin_version.
+
+#include <string>
+
+#include "isoskin/fields/bone_field.h"
+#include "isoskin/rig/rig.h"
+
+namespace isoskin {
+
+/// Writes to a temporary file beside `path` and renames it, so an interrupted save leaves no
+/// half file. Throws InputError naming the file when it cannot be written.
+void saveFields(const std::string& path, const BakedFields& fields);
+
+/// Reads a file written by saveFields. Throws InputError naming the file and the problem when it
+/// is missing, empty, not an OpenVDB file, truncated, lacks isoskin's metadata or a grid, or holds
+/// non-finite data.
+BakedFields loadFields(const std::string& path);
+
+/// loadFields, then checks that the fields belong to `rig`: each bone's joint index exists and
+/// carries the same name. Throws InputError naming the file and the first bone that does not.
+BakedFields loadFieldsFor(const std::string& path, const Rig& rig);
+
+}  // namespace isoskin

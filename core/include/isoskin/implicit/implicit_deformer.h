@@ -1,0 +1,112 @@
+#pragma once
+// The implicit-skinning deformer (Vaillant et al. 2013, Sec. 4.3-4.4; DESIGN.md "Correction (per
+// frame)"): base skinning (DQS by default, or LBS), then every vertex is pulled back to its rest
+// iso value of the posed global field (global_field.h), stopping at contacts, with tangential
+// relaxation between the rounds of the march and a final smoothing of the contact regions.
+//
+// Frames and units: positions in and out in the model frame (rig.h), posed; field values are
+// dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
+// parameters are relative to the radius r of the vertex's dominant bone's field.
+//
+// Per frame, per welded vertex, in rounds (correction.rounds, each up to steps_per_round steps):
+//  - march p += sigma (iso - f) grad f / |grad f|^2, the step clamped to step_clamp r; a step
+//    over the iso value is refined by bisection; stops: converged (|f - iso| < epsilon, also a
+//    vertex that starts there: one evaluation), flat gradient, a step that makes it worse, the
+//    iteration limit, and contact:
+//    - the gradient turned past contact_degrees since the previous step (the vertex met another
+//      bone's surface): bisection finds the turn, and the vertex stays on its own side of it;
+//    - interpenetration: another bone's field exceeds the field of the vertex's own bone (the one
+//      that dominated it at rest) where their gradients differ by more than
+//      penetration_degrees: Newton steps on f_other - f_own put it on the contact surface;
+//    a contact vertex keeps contact_gap r to that surface, on its own side;
+//  - between rounds, tangential relaxation toward the mean-value centroid of the one-ring
+//    (weights at rest, mean_value_weights.h), strength mu = 1 - (|f - iso| - 1)^4, for vertices
+//    not on their iso value and not stopped for good; they march again in the next round;
+//  - at the end, smoothing_iterations of uniform Laplacian smoothing weighted 1 on contact
+//    vertices and halved each ring for smoothing_rings rings.
+//
+// All the work is on welded vertices (Rig::welding), so seam duplicates get the same position
+// and the relaxation sees the real one-rings. Parallel (TBB) and deterministic: every pass
+// reads the previous pass's buffer and writes another, so the result does not depend on the
+// number of threads or on scheduling.
+//
+// Use:
+//   ImplicitDeformer d(rig, fitAndBakeFields(rig, params, progress), params);
+//   d.deform(pose, positions);              // like any Deformer
+//   d.lastCorrections();                    // one Correction per file vertex, this frame
+//   d.restIso();                            // one rest iso value per file vertex
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/base/params.h"
+#include "isoskin/base/progress.h"
+#include "isoskin/fields/bone_field.h"
+#include "isoskin/implicit/correction.h"
+#include "isoskin/implicit/global_field.h"
+#include "isoskin/implicit/mean_value_weights.h"
+#include "isoskin/rig/rig.h"
+#include "isoskin/skinning/deformer.h"
+
+namespace isoskin {
+
+class ImplicitDeformer : public Deformer {
+ public:
+  /// The rig must outlive the deformer; the fields are kept (they share their grids). Uses
+  /// params.composition and params.correction (validated here: InputError naming the key).
+  ImplicitDeformer(const Rig& rig, BakedFields fields, const ImplicitSkinningParams& params);
+  ~ImplicitDeformer() override;
+
+  std::string name() const override { return "implicit"; }
+  void deform(const Pose& pose, std::vector<glm::vec3>& out) override;
+  /// The same from skinning matrices (skinningMatrices(rig, pose)).
+  void deformSkinning(const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
+  /// The correction alone: poses the fields with `skinning` and corrects `start` (one posed
+  /// position per file vertex, in place of the base skinning; seam duplicates take their
+  /// welded vertex's first file vertex). lastBase() becomes `start`.
+  void correct(const std::vector<glm::mat4>& skinning, const std::vector<glm::vec3>& start,
+               std::vector<glm::vec3>& out);
+
+  /// Per file vertex, for the last deformed frame: what the correction did (displacement from
+  /// the base skinning, march steps, stop reason, final |f - iso|). Empty before the first.
+  const std::vector<Correction>& lastCorrections() const { return corrections_; }
+  /// Per file vertex, the last frame's base-skinned positions (DQS or LBS, model frame).
+  const std::vector<glm::vec3>& lastBase() const { return base_; }
+  /// Per file vertex: its rest iso value (the global field at its rest position).
+  std::vector<double> restIso() const;
+  /// Per welded vertex: the rest iso value.
+  const std::vector<double>& weldedRestIso() const { return iso_; }
+
+  const ImplicitSkinningParams& params() const { return params_; }
+  const BakedFields& fields() const { return *fields_; }
+  /// The global field, posed at the last frame (per-joint operators can be changed on it).
+  GlobalField& globalField() { return *field_; }
+  const OneRingWeights& ringWeights() const { return rings_; }
+
+ private:
+  struct Threads;  // per-thread evaluators
+  struct State;    // per welded vertex, per frame
+
+  void march(std::vector<State>& state, int round);
+  void relax(std::vector<State>& state);
+  void smoothContacts(std::vector<State>& state);
+
+  const Rig& rig_;
+  ImplicitSkinningParams params_;
+  std::unique_ptr<BakedFields> fields_;
+  std::unique_ptr<GlobalField> field_;
+  std::unique_ptr<Threads> threads_;
+  std::vector<uint32_t> representative_;         // per welded vertex: its first file vertex
+  std::vector<double> iso_;                      // per welded vertex
+  std::vector<double> radius_;                   // per welded vertex: its dominant bone's r
+  std::vector<int> home_;                        // per welded vertex: the bone of its field at rest
+  OneRingWeights rings_;                         // welded one-rings, mean-value weights at rest
+  std::vector<glm::vec3> base_;                  // per file vertex, last frame
+  std::vector<Correction> corrections_;          // per file vertex, last frame
+  std::vector<glm::dvec3> positions_, scratch_;  // per welded vertex
+};
+
+}  // namespace isoskin

@@ -1,0 +1,26 @@
+#pragma once
+// Welding of vertices that the file duplicated only for UV or normal seams.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/rig/rig.h"
+
+namespace isoskin {
+
+/// Welds positions that coincide within `tolerance` (model units; the rig uses 1e-6 of the
+/// bounding diagonal). Positions that are bit-identical always weld. The welded id of a vertex
+/// is the order of first appearance, so welding is deterministic.
+Welding weldByPosition(const std::vector<glm::vec3>& positions, float tolerance);
+
+/// Triangles re-indexed to welded ids.
+std::vector<glm::uvec3> weldedTriangles(const Rig& rig);
+
+/// Per welded id: the first file vertex welded to it (rig.welding.weldedCount entries).
+std::vector<uint32_t> weldedRepresentatives(const Rig& rig);
+
+/// Per welded id: the rest position of its first file vertex (model rest frame).
+std::vector<glm::vec3> weldedRestPositions(const Rig& rig);
+
+}  // namespace isoskin

@@ -1,0 +1,270 @@
+#include "isoskin/quality/quality_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "isoskin/base/error.h"
+#include "isoskin/rig/weld.h"
+
+namespace isoskin {
+namespace {
+
+uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];
+    v = parent[v];
+  }
+  return v;
+}
+
+bool degenerate(const glm::uvec3& t) {
+  return t.x == t.y || t.y == t.z || t.z == t.x;
+}
+
+/// Per component, the signed volume of its triangles over `positions`, each about the first
+/// vertex of the component's first triangle (the divergence theorem holds for any origin on a
+/// closed surface; a nearby one keeps the sum well conditioned).
+std::vector<double> componentVolumes(const QualityRest& rest,
+                                     const std::vector<glm::vec3>& positions) {
+  std::vector<double> volume(rest.componentCount(), 0.0);
+  std::vector<glm::dvec3> origin(rest.componentCount());
+  std::vector<bool> seen(rest.componentCount(), false);
+  for (size_t t = 0; t < rest.triangles.size(); ++t) {
+    const uint32_t c = rest.triangleComponent[t];
+    const glm::uvec3& tri = rest.triangles[t];
+    if (!seen[c]) {
+      seen[c] = true;
+      origin[c] = glm::dvec3(positions[tri.x]);
+    }
+    const glm::dvec3 a = glm::dvec3(positions[tri.x]) - origin[c];
+    const glm::dvec3 b = glm::dvec3(positions[tri.y]) - origin[c];
+    const glm::dvec3 d = glm::dvec3(positions[tri.z]) - origin[c];
+    volume[c] += glm::dot(a, glm::cross(b, d)) / 6.0;
+  }
+  return volume;
+}
+
+void requireSize(size_t got, size_t expected, const char* what) {
+  if (got != expected)
+    throw std::invalid_argument(std::string("quality metrics: ") + what + " has " +
+                                std::to_string(got) + " positions, expected " +
+                                std::to_string(expected));
+}
+
+}  // namespace
+
+size_t QualityRest::closedComponentCount() const {
+  return static_cast<size_t>(std::count(componentClosed.begin(), componentClosed.end(), true));
+}
+
+QualityRest makeQualityRest(const Rig& rig) {
+  QualityRest rest;
+  rest.vertexCount = rig.vertexCount();
+  rest.diagonal = rig.boundingDiagonal();
+  rest.triangles = rig.triangles;
+  rest.weldedTriangles = weldedTriangles(rig);
+  const uint32_t welded = rig.welding.weldedCount;
+  requireSize(rig.welding.toWelded.size(), rig.vertexCount(), "the welding");
+
+  rest.representative = weldedRepresentatives(rig);
+
+  // Components through shared welded vertices.
+  std::vector<uint32_t> parent(welded);
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const glm::uvec3& t : rest.weldedTriangles) {
+    const uint32_t r0 = findRoot(parent, t.x);
+    parent[findRoot(parent, t.y)] = r0;
+    parent[findRoot(parent, t.z)] = r0;
+  }
+  std::vector<uint32_t> componentOfRoot(welded, UINT32_MAX);
+  rest.triangleComponent.resize(rest.triangles.size());
+  for (size_t t = 0; t < rest.weldedTriangles.size(); ++t) {
+    uint32_t& c = componentOfRoot[findRoot(parent, rest.weldedTriangles[t].x)];
+    if (c == UINT32_MAX) c = static_cast<uint32_t>(rest.componentClosed.size());
+    if (c == rest.componentClosed.size()) rest.componentClosed.push_back(true);
+    rest.triangleComponent[t] = c;
+  }
+
+  // Edges: (u < v, +1 when used u -> v, -1 when v -> u, triangle's component). Sorting groups
+  // the uses of each undirected edge; closed means two uses in opposite directions.
+  struct Use {
+    uint32_t u, v;
+    int direction;
+    uint32_t component;
+  };
+  std::vector<Use> uses;
+  uses.reserve(3 * rest.weldedTriangles.size());
+  for (size_t t = 0; t < rest.weldedTriangles.size(); ++t) {
+    const glm::uvec3& tri = rest.weldedTriangles[t];
+    const uint32_t c = rest.triangleComponent[t];
+    if (degenerate(tri)) {
+      rest.componentClosed[c] = false;  // a collapsed triangle: not a clean closed surface
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1, c});
+    }
+  }
+  std::sort(uses.begin(), uses.end(),
+            [](const Use& l, const Use& r) { return l.u != r.u ? l.u < r.u : l.v < r.v; });
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    int direction = 0;
+    while (j < uses.size() && uses[j].u == uses[i].u && uses[j].v == uses[i].v)
+      direction += uses[j++].direction;
+    if (j - i != 2 || direction != 0) rest.componentClosed[uses[i].component] = false;
+    rest.edges.emplace_back(uses[i].u, uses[i].v);
+    i = j;
+  }
+  rest.restEdgeLengths.reserve(rest.edges.size());
+  for (const glm::uvec2& e : rest.edges)
+    rest.restEdgeLengths.push_back(
+        glm::distance(glm::dvec3(rig.restPositions[rest.representative[e.x]]),
+                      glm::dvec3(rig.restPositions[rest.representative[e.y]])));
+
+  rest.restComponentVolume = componentVolumes(rest, rig.restPositions);
+  for (size_t c = 0; c < rest.componentCount(); ++c)
+    if (rest.componentClosed[c]) rest.restClosedVolume += rest.restComponentVolume[c];
+
+  rest.restIntersections =
+      intersectingTrianglePairs(rig.restPositions, rest.triangles, rest.weldedTriangles);
+  return rest;
+}
+
+double signedVolume(const std::vector<glm::vec3>& positions,
+                    const std::vector<glm::uvec3>& triangles) {
+  if (triangles.empty()) return 0.0;
+  const glm::dvec3 o(positions[triangles.front().x]);
+  double v = 0.0;
+  for (const glm::uvec3& t : triangles) {
+    const glm::dvec3 a = glm::dvec3(positions[t.x]) - o, b = glm::dvec3(positions[t.y]) - o,
+                     c = glm::dvec3(positions[t.z]) - o;
+    v += glm::dot(a, glm::cross(b, c));
+  }
+  return v / 6.0;
+}
+
+DisplacementStats measureDisplacement(const std::vector<glm::vec3>& posed,
+                                      const std::vector<glm::vec3>& reference, float diagonal) {
+  requireSize(reference.size(), posed.size(), "the reference");
+  DisplacementStats s;
+  double sum = 0.0;
+  for (size_t v = 0; v < posed.size(); ++v) {
+    const double d = glm::distance(glm::dvec3(posed[v]), glm::dvec3(reference[v]));
+    s.max = std::max(s.max, d);
+    sum += d;
+  }
+  s.mean = posed.empty() ? 0.0 : sum / static_cast<double>(posed.size());
+  if (diagonal > 0.0f) {
+    s.maxRelative = s.max / diagonal;
+    s.meanRelative = s.mean / diagonal;
+  }
+  return s;
+}
+
+QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::vec3>& posed,
+                              const std::vector<glm::vec3>& reference) {
+  requireSize(posed.size(), rest.vertexCount, "the posed mesh");
+  QualityMetrics m;
+
+  const std::vector<double> volume = componentVolumes(rest, posed);
+  bool anyClosed = false;
+  for (size_t c = 0; c < rest.componentCount(); ++c)
+    if (rest.componentClosed[c]) {
+      anyClosed = true;
+      m.closedVolume += volume[c];
+    }
+  if (anyClosed && rest.restClosedVolume != 0.0)
+    m.volumeRatio = m.closedVolume / rest.restClosedVolume;
+
+  const std::vector<TrianglePair> pairs =
+      intersectingTrianglePairs(posed, rest.triangles, rest.weldedTriangles);
+  for (const TrianglePair& p : pairs)
+    if (!std::binary_search(rest.restIntersections.begin(), rest.restIntersections.end(), p))
+      ++m.selfIntersections;
+
+  size_t counted = 0;
+  double sum = 0.0;
+  for (size_t e = 0; e < rest.edges.size(); ++e) {
+    const double l0 = rest.restEdgeLengths[e];
+    if (!(l0 > 0.0)) continue;
+    const double l = glm::distance(glm::dvec3(posed[rest.representative[rest.edges[e].x]]),
+                                   glm::dvec3(posed[rest.representative[rest.edges[e].y]]));
+    const double d = std::abs(l / l0 - 1.0);
+    sum += d;
+    m.maxEdgeDistortion = std::max(m.maxEdgeDistortion, d);
+    ++counted;
+  }
+  m.meanEdgeDistortion = counted > 0 ? sum / static_cast<double>(counted) : 0.0;
+
+  if (!reference.empty()) m.displacement = measureDisplacement(posed, reference, rest.diagonal);
+  return m;
+}
+
+QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
+  QualitySummary s;
+  s.frames = frames.size();
+  if (frames.empty()) return s;
+  double volumeSum = 0.0, pairSum = 0.0, edgeSum = 0.0, dispMeanSum = 0.0;
+  size_t volumeFrames = 0, dispFrames = 0;
+  DisplacementStats disp;
+  for (const QualityMetrics& m : frames) {
+    if (m.volumeRatio) {
+      volumeSum += *m.volumeRatio;
+      ++volumeFrames;
+      if (!s.worstVolumeRatio ||
+          std::abs(*m.volumeRatio - 1.0) > std::abs(*s.worstVolumeRatio - 1.0))
+        s.worstVolumeRatio = m.volumeRatio;
+    }
+    pairSum += static_cast<double>(m.selfIntersections);
+    s.maxSelfIntersections = std::max(s.maxSelfIntersections, m.selfIntersections);
+    edgeSum += m.meanEdgeDistortion;
+    s.maxEdgeDistortion = std::max(s.maxEdgeDistortion, m.maxEdgeDistortion);
+    if (m.displacement) {
+      disp.max = std::max(disp.max, m.displacement->max);
+      disp.maxRelative = std::max(disp.maxRelative, m.displacement->maxRelative);
+      dispMeanSum += m.displacement->mean;
+      disp.meanRelative += m.displacement->meanRelative;
+      ++dispFrames;
+    }
+  }
+  const double n = static_cast<double>(frames.size());
+  if (volumeFrames > 0) s.meanVolumeRatio = volumeSum / static_cast<double>(volumeFrames);
+  s.meanSelfIntersections = pairSum / n;
+  s.meanEdgeDistortion = edgeSum / n;
+  if (dispFrames > 0) {
+    disp.mean = dispMeanSum / static_cast<double>(dispFrames);
+    disp.meanRelative /= static_cast<double>(dispFrames);
+    s.displacement = disp;
+  }
+  return s;
+}
+
+std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::vector<int>& frames,
+                                            const PoseAtFrame& poseAt, Deformer& method,
+                                            Deformer* reference, Progress& progress) {
+  progress.start(("quality " + method.name()).c_str());
+  std::vector<QualityMetrics> out;
+  out.reserve(frames.size());
+  std::vector<glm::vec3> posed, ref;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (progress.wasInterrupted(static_cast<int>(100 * i / frames.size()))) {
+      progress.end();
+      throw Cancelled();
+    }
+    const Pose pose = poseAt(frames[i]);
+    method.deform(pose, posed);
+    ref.clear();
+    if (reference != nullptr) reference->deform(pose, ref);
+    out.push_back(measureQuality(rest, posed, ref));
+  }
+  progress.wasInterrupted(100);
+  progress.end();
+  return out;
+}
+
+}  // namespace isoskin

@@ -1,0 +1,129 @@
+#include "isoskin/base/params.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "isoskin/base/error.h"
+
+namespace isoskin {
+namespace {
+
+// The message of the InputError that `text` raises, or "" when it loads.
+std::string refusal(const std::string& text) {
+  try {
+    paramsFromJson(text, "p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Params, DefaultsRoundTripThroughJson) {
+  ImplicitSkinningParams p;
+  p.sampling.mode = SamplingMode::All;
+  p.sampling.h = 0.125;
+  p.field.resolution = 96;
+  const ImplicitSkinningParams back = paramsFromJson(paramsToJson(p), "p.json");
+  EXPECT_EQ(back.sampling.mode, SamplingMode::All);
+  EXPECT_EQ(back.sampling.h, 0.125);
+  EXPECT_EQ(back.field.resolution, 96);
+  EXPECT_EQ(paramsToJson(back), paramsToJson(p));
+}
+
+TEST(Params, MissingKeysKeepTheirDefaults) {
+  const ImplicitSkinningParams p = paramsFromJson(R"({"sampling": {"per_bone": 80}})", "p.json");
+  EXPECT_EQ(p.sampling.perBone, 80);
+  EXPECT_EQ(p.sampling.h, ImplicitSkinningParams{}.sampling.h);
+  EXPECT_EQ(p.field.resolution, 64);
+}
+
+TEST(Params, BadValuesAreRefusedWithTheKeyNamed) {
+  EXPECT_NE(refusal(R"({"sampling": {"hh": 0.1}})").find("sampling.hh"), std::string::npos);
+  EXPECT_NE(refusal(R"({"sampler": {}})").find("sampler"), std::string::npos);
+  EXPECT_NE(refusal(R"({"field": {"resolution": 512}})").find("field.resolution"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"field": {"resolution": 6.5}})").find("integer"), std::string::npos);
+  EXPECT_NE(refusal(R"({"sampling": {"h": 0.5}})").find("sampling.h"), std::string::npos);
+  EXPECT_NE(refusal(R"({"sampling": {"mode": "some"}})").find("sampling.mode"), std::string::npos);
+  EXPECT_NE(refusal(R"({"sampling": {"end_caps": 1}})").find("end_caps"), std::string::npos);
+  EXPECT_NE(refusal(R"({"sampling": )").find("p.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(refusal("[1, 2]").find("object"), std::string::npos);
+  EXPECT_EQ(refusal(R"({"sampling": {"h": 0.0}})"), "");
+}
+
+TEST(Params, ValidateNamesTheKeyAndRefusesNaN) {
+  ImplicitSkinningParams p;
+  p.field.radiusScale = std::nan("");
+  try {
+    validateParams(p, "--radius-scale");
+    FAIL() << "NaN accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field.radius_scale"), std::string::npos);
+  }
+}
+
+TEST(Params, MissingFileIsNamed) {
+  try {
+    loadParams("/nonexistent/params.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "/nonexistent/params.json");
+  }
+}
+
+TEST(Params, CompositionAndCorrectionSections) {
+  ImplicitSkinningParams p;
+  p.composition.jointOperator = CompositionOperator::Max;
+  p.composition.bulge = false;
+  p.correction.base = BaseMethod::Lbs;
+  p.correction.sigma = 0.5;
+  p.correction.rounds = 7;
+  const std::string json = paramsToJson(p);
+  EXPECT_NE(json.find("\"joint_operator\": \"max\""), std::string::npos);
+  EXPECT_NE(json.find("\"base\": \"lbs\""), std::string::npos);
+  const ImplicitSkinningParams back = paramsFromJson(json, "p.json");
+  EXPECT_EQ(back.composition.jointOperator, CompositionOperator::Max);
+  EXPECT_FALSE(back.composition.bulge);
+  EXPECT_EQ(back.correction.base, BaseMethod::Lbs);
+  EXPECT_EQ(back.correction.sigma, 0.5);
+  EXPECT_EQ(back.correction.rounds, 7);
+  EXPECT_EQ(paramsToJson(back), json);
+  // Documented defaults.
+  const ImplicitSkinningParams d;
+  EXPECT_EQ(d.correction.base, BaseMethod::Dqs);
+  EXPECT_EQ(d.correction.sigma, 0.35);
+  EXPECT_EQ(d.correction.contactDegrees, 55.0);
+  EXPECT_EQ(d.composition.jointOperator, CompositionOperator::Blend);
+  EXPECT_EQ(paramsFromJson(R"({"correction": {"sigma": 0.2}})", "p.json").correction.rounds,
+            d.correction.rounds);
+}
+
+TEST(Params, CompositionAndCorrectionRefusalsNameTheKey) {
+  EXPECT_NE(refusal(R"({"correction": {"sigmaa": 0.3}})").find("correction.sigmaa"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"correction": {"sigma": 0}})").find("correction.sigma"), std::string::npos);
+  EXPECT_NE(refusal(R"({"correction": {"rounds": 0}})").find("correction.rounds"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(R"({"correction": {"contact_degrees": 200}})").find("correction.contact_degrees"),
+      std::string::npos);
+  EXPECT_NE(refusal(R"({"correction": {"base": "xyz"}})").find("correction.base"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"correction": {"relaxation": "yes"}})").find("correction.relaxation"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(R"({"composition": {"joint_operator": "min"}})").find("composition.joint_operator"),
+      std::string::npos);
+  EXPECT_NE(refusal(R"({"composition": {"bulge_height": 0.9}})").find("composition.bulge_height"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"composition": {"blend_degrees": 95}})").find("composition.blend_degrees"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"sampling": {"cap_offset": -1}})").find("sampling.cap_offset"),
+            std::string::npos);
+  EXPECT_EQ(refusal(R"({"composition": {"joint_operator": "max"}, "correction": {"base": "lbs"}})"),
+            "");
+}
+
+}  // namespace
+}  // namespace isoskin
