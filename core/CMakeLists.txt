@@ -2,6 +2,8 @@
 add_library(isoskin_core
   base/params.cpp
   rig/animation.cpp
+  rig/assimp_clips.cpp
+  rig/assimp_scene.cpp
   rig/default_rig.cpp
   rig/gltf_preflight.cpp
   rig/pose.cpp

@@ -7,7 +7,14 @@ add_library(isoskin_ui STATIC
   scene/src/render_backend.cpp
   scene/src/rig_scene.cpp
   scene/src/scene.cpp
+  scene/src/scene_camera.cpp
+  scene/src/scene_correction_layers.cpp
+  scene/src/scene_field_layers.cpp
+  scene/src/scene_impl.h
   scene/src/scene_input.cpp
+  scene/src/scene_rig_layers.cpp
+  scene/src/vtk_shapes.h
+  scene/src/vtk_shapes.cpp
 )
 add_library(isoskin::ui ALIAS isoskin_ui)
 target_include_directories(isoskin_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene/include)

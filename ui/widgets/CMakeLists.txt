@@ -2,14 +2,30 @@
 # VTK stays in the .cpp files; the public header is Qt and plain data only.
 
 add_library(isoskin_widgets STATIC
-  include/isoskin/ui/main_window.h
   include/isoskin/ui/gui_app.h
+  include/isoskin/ui/main_window.h
+  include/isoskin/ui/rig_document.h
   src/bake_job.h
   src/bake_job.cpp
+  src/bones_dock.h
+  src/bones_dock.cpp
+  src/diagnostics_dock.h
+  src/diagnostics_dock.cpp
   src/gui_app.cpp
+  src/layers_dock.h
+  src/layers_dock.cpp
   src/main_window.cpp
-  src/panels.h
-  src/panels.cpp
+  src/method_bar.h
+  src/method_bar.cpp
+  src/params_dock.h
+  src/params_dock.cpp
+  src/params_panel.h
+  src/params_panel.cpp
+  src/rig_document_impl.h
+  src/rig_document.cpp
+  src/rig_document_bake.cpp
+  src/timeline_dock.h
+  src/timeline_dock.cpp
   src/vtk_views.h
   src/vtk_views.cpp
 )

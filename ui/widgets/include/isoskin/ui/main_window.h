@@ -1,7 +1,9 @@
 #pragma once
-// The rig inspector's main window: the 3D viewport and the docks (bones and posing,
-// parameters with background re-bake, diagnostics chart, timeline). Qt and plain data only:
-// VTK lives in the .cpp files.
+// The rig inspector's main window: it makes the document (rig_document.h), the 3D viewport and
+// the docks (bones and posing, parameters with background re-bake, diagnostics chart, timeline,
+// layers) and wires each to the document; it holds the menus, drag and drop, recent files,
+// error dialogs and the window's settings. The methods below are the document's and the docks'
+// (for scripts and tests). Qt and plain data only: VTK lives in the .cpp files.
 
 #include <memory>
 #include <vector>
@@ -17,6 +19,8 @@ class QAction;
 class QMessageBox;
 
 namespace isoskin::ui {
+
+class RigDocument;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -92,6 +96,9 @@ class MainWindow : public QMainWindow {
 
   /// Points the camera at the model as posed now, fitting the viewport.
   void frameModel();
+
+  /// What is open and shown: the object every dock observes.
+  RigDocument& document() const;
 
   /// The last error dialog while it is open, else nullptr.
   QMessageBox* errorDialog() const;

@@ -1,4 +1,4 @@
-#include "panels.h"
+#include "params_panel.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>

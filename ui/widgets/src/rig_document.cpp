@@ -1,0 +1,305 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include <QFileInfo>
+#include <QSettings>
+
+#include "isoskin/rig/rig_import.h"
+#include "rig_document_impl.h"
+
+namespace isoskin::ui {
+
+const char* const RigDocument::kDefaultModel = "default";
+
+std::vector<glm::vec3> RigDocument::Impl::baseSkinned(const Pose& pose, const std::string& name) {
+  std::unique_ptr<Deformer>& d = baseDeformers[name];
+  if (d == nullptr) d = makeBaseDeformer(*rig, name);
+  std::vector<glm::vec3> out;
+  d->deform(pose, out);
+  return out;
+}
+
+int RigDocument::Impl::frames() const {
+  if (rig == nullptr || clip < 0 || static_cast<size_t>(clip) >= rig->clips.size()) return 1;
+  return static_cast<int>(std::lround(rig->clips[static_cast<size_t>(clip)].duration * fps)) + 1;
+}
+
+Pose RigDocument::Impl::currentPose() const {
+  Pose pose =
+      clip >= 0 && static_cast<size_t>(clip) < rig->clips.size()
+          ? clipPose(*rig, rig->clips[static_cast<size_t>(clip)], static_cast<float>(frame / fps))
+          : restPose(*rig);
+  JointRotations extra;
+  for (const auto& [joint, deg] : rotations)
+    extra.emplace_back(joint, glm::quat(glm::radians(deg)));
+  applyRotations(*rig, extra, pose);
+  return pose;
+}
+
+void RigDocument::Impl::updateScene() {
+  if (rig == nullptr) return;
+  const Pose pose = currentPose();
+  std::vector<MeshInstance> meshes;
+  corrections.clear();
+  note.clear();
+  for (const QString& m : method.split('|')) {
+    if (m == "implicit") {
+      if (deformer != nullptr && deformerRig == rig) {
+        MeshInstance mesh{"implicit", {}};
+        try {
+          deformer->deform(pose, mesh.positions);
+          if (meshes.empty()) corrections = deformer->lastCorrections();
+          meshes.push_back(std::move(mesh));
+          continue;
+        } catch (const std::exception& e) {
+          note = QString("implicit failed: %1").arg(e.what());
+        }
+      } else {
+        note = "implicit: the fields are not baked yet, showing its base skinning";
+      }
+      const std::string base = baseMethodName(params.correction.base);
+      meshes.push_back({base + " (no fields)", baseSkinned(pose, base)});
+    } else {
+      meshes.push_back({m.toUpper().toStdString(), baseSkinned(pose, m.toStdString())});
+    }
+  }
+  shown = makeRigScene(*rig, pose, std::move(meshes), haveGeometry ? &geometry : nullptr);
+  setCorrections(shown, corrections);
+  shown.selectedBone = selectedBone;
+  shown.highlightedVertex = highlighted;
+  const bool first = newModel;
+  newModel = false;
+  emit self->sceneChanged(first);
+}
+
+void RigDocument::Impl::loadSettings() {
+  QSettings s;
+  if (s.contains("view/layers")) {
+    LayerSet set;
+    for (const QString& name : s.value("view/layers").toStringList()) {
+      Layer l;
+      if (parseLayer(name.toStdString(), l)) set.set(l, true);
+    }
+    layers = set;
+  }
+  const QString m = s.value("view/method", method).toString();
+  if (RigDocument::methods().contains(m)) method = m;
+  fps = std::clamp(s.value("timeline/fps", fps).toDouble(), 1.0, 240.0);
+  if (s.contains("params/json")) {
+    try {
+      params = paramsFromJson(s.value("params/json").toString().toStdString(), "settings");
+    } catch (const std::exception&) {
+      params = ImplicitSkinningParams{};  // settings from another version: defaults
+    }
+  }
+}
+
+RigDocument::RigDocument(QObject* parent) : QObject(parent), impl_(std::make_unique<Impl>()) {
+  impl_->self = this;
+  impl_->loadSettings();
+  impl_->progressTimer.setInterval(100);
+  connect(&impl_->progressTimer, &QTimer::timeout, this, [this]() { impl_->pollProgress(); });
+  connect(&impl_->watcher, &QFutureWatcher<BakeResult>::finished, this,
+          [this]() { impl_->bakeDone(); });
+}
+
+RigDocument::~RigDocument() {
+  if (impl_->watcher.isRunning()) {
+    impl_->progress->cancel = true;
+    impl_->watcher.waitForFinished();
+  }
+}
+
+void RigDocument::saveSettings() const {
+  QSettings s;
+  QStringList on;
+  for (size_t l = 0; l < kLayerCount; ++l)
+    if (impl_->layers.on[l]) on << layerName(static_cast<Layer>(l));
+  s.setValue("view/layers", on);
+  s.setValue("view/method", impl_->method);
+  s.setValue("timeline/fps", impl_->fps);
+  s.setValue("params/json", QString::fromStdString(paramsToJson(impl_->params)));
+}
+
+bool RigDocument::open(const QString& file, const QStringList& animFiles) {
+  Impl& d = *impl_;
+  std::shared_ptr<Rig> loaded;
+  try {
+    ImportReport report;
+    std::vector<std::string> animPaths;
+    for (const QString& a : animFiles)
+      animPaths.push_back(a.toStdString());
+    loaded = std::make_shared<Rig>(loadRig(file.toStdString(), animPaths, report));
+    validateRig(*loaded, file.toStdString());
+    if (loaded->vertexCount() == 0 || loaded->triangles.empty())
+      throw std::runtime_error("the model has no triangles to show");
+    for (const std::string& w : report.warnings)
+      emit warning(QString::fromStdString(w));
+  } catch (const std::exception& e) {
+    emit errorOccurred("Cannot open " + QFileInfo(file).fileName(),
+                       QString::fromStdString(e.what()));
+    return false;
+  }
+  if (d.watcher.isRunning()) {
+    d.progress->cancel = true;
+    d.restartWhenDone = true;
+  }
+  d.rig = loaded;
+  d.baseDeformers.clear();
+  d.path = file;
+  d.clip = d.rig->clips.empty() ? -1 : 0;
+  d.frame = 0;
+  d.rotations.clear();
+  d.selectedBone = -1;
+  d.highlighted = -1;
+  d.fields.reset();
+  d.deformer.reset();
+  d.geometry = RigFields{};
+  d.haveGeometry = false;
+  d.newModel = true;
+  d.bakeStatus = "not baked";
+  emit bakeStateChanged();
+  emit poseChanged();
+  d.updateScene();
+  emit timelineChanged();
+  if (!d.restartWhenDone) d.startBake();
+  emit modelLoaded(d.path);
+  return true;
+}
+
+QString RigDocument::path() const {
+  return impl_->path;
+}
+
+QString RigDocument::modelPath() const {
+  return impl_->path == kDefaultModel ? QString("arm") : impl_->path;
+}
+
+QStringList RigDocument::clips() const {
+  QStringList out;
+  if (impl_->rig != nullptr)
+    for (const AnimationClip& c : impl_->rig->clips)
+      out << QString::fromStdString(c.name);
+  return out;
+}
+
+QStringList RigDocument::methods() {
+  return {"implicit", "lbs", "dqs", "deltamush", "lbs|dqs", "lbs|implicit", "dqs|implicit"};
+}
+
+void RigDocument::setMethod(const QString& method) {
+  if (!methods().contains(method)) return;
+  impl_->method = method;
+  emit methodChanged(method);
+  impl_->updateScene();
+}
+
+QString RigDocument::method() const {
+  return impl_->method;
+}
+
+void RigDocument::setLayerVisible(Layer layer, bool visible) {
+  impl_->layers.set(layer, visible);
+  emit layersChanged();
+}
+
+LayerSet RigDocument::layers() const {
+  return impl_->layers;
+}
+
+void RigDocument::setClip(int clip) {
+  if (impl_->rig == nullptr || clip < -1 || clip >= static_cast<int>(impl_->rig->clips.size()))
+    return;
+  impl_->clip = clip;
+  impl_->frame = 0;
+  emit timelineChanged();
+  impl_->updateScene();
+  emit frameChanged(0);
+}
+
+int RigDocument::clip() const {
+  return impl_->clip;
+}
+
+int RigDocument::frameCount() const {
+  return impl_->frames();
+}
+
+void RigDocument::setFrame(int frame) {
+  impl_->frame = std::clamp(frame, 0, impl_->frames() - 1);
+  impl_->updateScene();
+  emit frameChanged(impl_->frame);
+}
+
+int RigDocument::frame() const {
+  return impl_->frame;
+}
+
+void RigDocument::setFps(double fps) {
+  impl_->fps = std::clamp(fps, 1.0, 240.0);
+  impl_->frame = std::min(impl_->frame, impl_->frames() - 1);
+  emit timelineChanged();
+}
+
+double RigDocument::fps() const {
+  return impl_->fps;
+}
+
+void RigDocument::setJointRotation(int joint, float rx, float ry, float rz) {
+  if (impl_->rig == nullptr || joint < 0 || static_cast<size_t>(joint) >= impl_->rig->joints.size())
+    return;
+  impl_->rotations[joint] = {rx, ry, rz};
+  emit poseChanged();
+  impl_->updateScene();
+}
+
+glm::vec3 RigDocument::jointRotation(int joint) const {
+  const auto it = impl_->rotations.find(joint);
+  return it != impl_->rotations.end() ? it->second : glm::vec3(0.0f);
+}
+
+void RigDocument::resetPose() {
+  impl_->rotations.clear();
+  emit poseChanged();
+  impl_->updateScene();
+}
+
+void RigDocument::selectBone(int bone) {
+  if (bone < -1 || bone >= static_cast<int>(impl_->shown.bones.size())) bone = -1;
+  impl_->selectedBone = bone;
+  emit boneSelected(bone);
+  impl_->updateScene();
+}
+
+int RigDocument::selectedBone() const {
+  return impl_->selectedBone;
+}
+
+void RigDocument::highlightVertex(int vertex) {
+  const int n = impl_->shown.meshes.empty()
+                    ? 0
+                    : static_cast<int>(impl_->shown.meshes.front().positions.size());
+  impl_->highlighted = vertex >= 0 && vertex < n ? vertex : -1;
+  impl_->shown.highlightedVertex = impl_->highlighted;
+  emit vertexHighlighted(impl_->highlighted);
+}
+
+int RigDocument::highlightedVertex() const {
+  return impl_->highlighted;
+}
+
+const SceneInput& RigDocument::sceneInput() const {
+  return impl_->shown;
+}
+
+const std::vector<Correction>& RigDocument::corrections() const {
+  return impl_->corrections;
+}
+
+QString RigDocument::sceneNote() const {
+  return impl_->note;
+}
+
+}  // namespace isoskin::ui

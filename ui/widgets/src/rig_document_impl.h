@@ -1,0 +1,70 @@
+#pragma once
+// The state of a RigDocument, shared by its two sources: rig_document.cpp (the model, the
+// timeline, posing and the scene) and rig_document_bake.cpp (the fields and the bake job).
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include <QFutureWatcher>
+#include <QTimer>
+
+#include "bake_job.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/skinning/deformer.h"
+#include "isoskin/ui/rig_document.h"
+
+namespace isoskin::ui {
+
+struct RigDocument::Impl {
+  RigDocument* self = nullptr;
+  // The model.
+  std::shared_ptr<const Rig> rig;
+  QString path;
+  int clip = -1;
+  int frame = 0;
+  double fps = 30.0;
+  std::map<int, glm::vec3> rotations;  // joint -> degrees
+  QString method = "implicit";
+  int selectedBone = -1;
+  int highlighted = -1;
+  LayerSet layers = LayerSet::defaults();
+  bool newModel = false;  // the next scene is the model's first
+
+  // Fields and the implicit deformer for `rig`.
+  ImplicitSkinningParams params;
+  std::shared_ptr<const BakedFields> fields;
+  RigFields geometry;
+  bool haveGeometry = false;
+  std::shared_ptr<ImplicitDeformer> deformer;
+  std::shared_ptr<const Rig> deformerRig;
+  QString bakeStatus = "not baked";
+  QString bakeMessage = "not baked";
+  int bakeProgress = -1;
+  // LBS, DQS and Delta Mush for `rig`, made once per model (Delta Mush smooths the rest mesh
+  // when it is made), not once per frame.
+  std::map<std::string, std::unique_ptr<Deformer>> baseDeformers;
+
+  // The running job.
+  QFutureWatcher<BakeResult> watcher;
+  std::shared_ptr<BakeProgress> progress;
+  bool restartWhenDone = false;
+  bool baking = false;  // from startBake until bakeDone has taken the result
+  QTimer progressTimer;
+
+  // What is shown.
+  SceneInput shown;
+  std::vector<Correction> corrections;
+  QString note;
+
+  std::vector<glm::vec3> baseSkinned(const Pose& pose, const std::string& name);
+  Pose currentPose() const;
+  void updateScene();
+  int frames() const;
+  void startBake();
+  void pollProgress();
+  void bakeDone();
+  void loadSettings();
+};
+
+}  // namespace isoskin::ui
