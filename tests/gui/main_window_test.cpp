@@ -5,10 +5,13 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSignalSpy>
@@ -286,6 +289,52 @@ class MainWindowTest : public QObject {
     QVERIFY(w->errorDialog() == nullptr);
     waitForBake(*w);
     delete mime;
+  }
+
+  // The docks observe the document: a change made through it shows in every dock.
+  void theDocksFollowTheDocument() {
+    w->setClip(w->clips().indexOf("bend"));
+    w->setFrame(12);
+    auto* slider = w->findChild<QSlider*>("timeline");
+    QVERIFY(slider != nullptr);
+    QCOMPARE(slider->value(), 12);
+    QCOMPARE(slider->maximum(), w->frameCount() - 1);
+    auto* bones = w->findChild<QListWidget*>("boneList");
+    QVERIFY(bones != nullptr);
+    QCOMPARE(bones->count(), 3);  // (all bones), shoulder, elbow
+    w->selectBone(1);
+    QCOMPARE(bones->currentRow(), 2);
+    const int joint = w->sceneInput().bones.at(1).joint;
+    w->setJointRotation(joint, 30.0f, -45.0f, 0.0f);
+    QCOMPARE(w->findChild<QSlider*>("rotate_x")->value(), 30);
+    QCOMPARE(w->findChild<QSlider*>("rotate_y")->value(), -45);
+    // And a dock's widget changes the document.
+    bones->setCurrentRow(0);
+    QCOMPARE(w->selectedBone(), -1);
+    QVERIFY(!w->findChild<QSlider*>("rotate_x")->isEnabled());
+  }
+
+  // The Layers dock's boxes and the Layers menu's actions are the same switches.
+  void theLayersDockMatchesTheLayersMenu() {
+    auto* dock = w->findChild<QDockWidget*>("layersDock");
+    QVERIFY(dock != nullptr);
+    QVERIFY(!dock->isVisible());  // shown from the Panels menu
+    dock->toggleViewAction()->trigger();
+    QVERIFY(dock->isVisible());
+    auto* box = dock->findChild<QCheckBox*>("layerBox_skeleton");
+    QVERIFY(box != nullptr);
+    QAction* action = w->layerAction(Layer::Skeleton);
+    const bool before = action->isChecked();
+    QCOMPARE(box->isChecked(), before);
+    const QImage image = w->viewportImage();
+    box->click();
+    QCOMPARE(action->isChecked(), !before);
+    QCOMPARE(w->layers()[Layer::Skeleton], !before);
+    QVERIFY(differingPixels(image, w->viewportImage()) > 200);
+    action->trigger();
+    QCOMPARE(box->isChecked(), before);
+    QCOMPARE(w->layers()[Layer::Skeleton], before);
+    dock->toggleViewAction()->trigger();
   }
 
   void settingsPersist() {
