@@ -23,6 +23,7 @@ add_library(isoskin_core
   fields/bone_samples.cpp
   fields/bones.cpp
   fields/field_bake.cpp
+  fields/field_bound.cpp
   fields/field_io.cpp
   fields/fit_and_bake.cpp
   fields/hrbf.cpp

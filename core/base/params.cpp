@@ -61,6 +61,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("sampling", "cap_offset", p.sampling.capOffset, Range<double>{0.0, 2.0});
   v("field", "radius_scale", p.field.radiusScale, Range<double>{0.1, 10.0});
   v("field", "resolution", p.field.resolution, Range<int>{8, 256});
+  v("field", "bound_margin", p.field.boundMargin, Range<double>{0.0, 10.0});
   v("composition", "joint_operator", p.composition.jointOperator);
   v("composition", "joint_operators", p.composition.jointOperators);
   v("composition", "blend_degrees", p.composition.blendDegrees, Range<double>{0.0, 180.0});

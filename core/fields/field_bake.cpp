@@ -53,18 +53,20 @@ class SharedProgress {
 }  // namespace
 
 void layoutField(const std::vector<glm::dvec3>& points, const glm::dmat4& restFrame, double radius,
-                 int resolution, BoneFieldInfo& info) {
+                 int resolution, BoneFieldInfo& info, double boundMargin) {
   const glm::dmat4 toLocal = glm::inverse(restFrame);
-  glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const glm::dvec3& p : points) {
-    const glm::dvec3 q(toLocal * glm::dvec4(p, 1.0));
-    lo = glm::min(lo, q);
-    hi = glm::max(hi, q);
-  }
+  std::vector<glm::dvec3> local;
+  local.reserve(points.size());
+  for (const glm::dvec3& p : points)
+    local.emplace_back(toLocal * glm::dvec4(p, 1.0));
   info.restFrame = restFrame;
   info.radius = radius;
-  info.boxMin = lo - glm::dvec3(radius);
-  info.boxMax = hi + glm::dvec3(radius);
+  info.bound = boundOfSamples(local, boundMargin * radius);
+  const FieldBound& b = info.bound;
+  // t_r(d) = 0 once the bounded distance reaches r: r past the box and past the capsule.
+  const double reach = b.radius + radius;
+  info.boxMin = glm::max(b.boxMin - glm::dvec3(radius), glm::dvec3(-reach, -reach, b.z0 - reach));
+  info.boxMax = glm::min(b.boxMax + glm::dvec3(radius), glm::dvec3(reach, reach, b.z1 + reach));
   const glm::dvec3 size = info.boxMax - info.boxMin;
   info.voxelSize = std::max({size.x, size.y, size.z}) / std::max(resolution, 1);
 }
@@ -78,25 +80,30 @@ BoneField bakeField(const Hrbf& hrbf, BoneFieldInfo info, const std::function<bo
   std::atomic<bool> stop{false};
   const double h = info.voxelSize;
   const glm::dvec3 origin = indexOrigin(info);
-  tbb::parallel_for(tbb::blocked_range<int>(box.min().x(), box.max().x() + 1),
-                    [&](const tbb::blocked_range<int>& xs) {
-                      for (int x = xs.begin(); x != xs.end() && !stop; ++x) {
-                        for (int y = box.min().y(); y <= box.max().y(); ++y)
-                          for (int z = box.min().z(); z <= box.max().z(); ++z) {
-                            const glm::dvec3 p(info.restFrame *
-                                               glm::dvec4(origin + h * glm::dvec3(x, y, z), 1.0));
-                            glm::dvec3 gradD;
-                            const double d = hrbf.valueAndGradient(p, gradD);
-                            const FieldSample s = compactField(d, gradD, info.radius);
-                            const openvdb::Coord ijk(x, y, z);
-                            values.setValue(ijk, static_cast<float>(s.value));
-                            gradients.setValue(
-                                ijk, openvdb::Vec3s(float(s.gradient.x), float(s.gradient.y),
-                                                    float(s.gradient.z)));
-                          }
-                        if (slabDone && slabDone()) stop = true;
-                      }
-                    });
+  const glm::dmat3 rotation(info.restFrame);  // rigid: bone-local to model directions
+  const double blend = 0.1 * info.radius;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(box.min().x(), box.max().x() + 1),
+      [&](const tbb::blocked_range<int>& xs) {
+        for (int x = xs.begin(); x != xs.end() && !stop; ++x) {
+          for (int y = box.min().y(); y <= box.max().y(); ++y)
+            for (int z = box.min().z(); z <= box.max().z(); ++z) {
+              const glm::dvec3 p(info.restFrame *
+                                 glm::dvec4(origin + h * glm::dvec3(x, y, z), 1.0));
+              glm::dvec3 gradD, gradLocal, gradB;
+              const double d = hrbf.valueAndGradient(p, gradD);
+              gradLocal = glm::transpose(rotation) * gradD;
+              const double db = boundedDistance(info.bound, origin + h * glm::dvec3(x, y, z), d,
+                                                gradLocal, blend, gradB);
+              const FieldSample s = compactField(db, rotation * gradB, info.radius);
+              const openvdb::Coord ijk(x, y, z);
+              values.setValue(ijk, static_cast<float>(s.value));
+              gradients.setValue(ijk, openvdb::Vec3s(float(s.gradient.x), float(s.gradient.y),
+                                                     float(s.gradient.z)));
+            }
+          if (slabDone && slabDone()) stop = true;
+        }
+      });
   if (stop) return {};
 
   auto grids = std::make_shared<BoneField::Grids>();
@@ -141,7 +148,8 @@ BakedFields bakeFields(const Rig& rig, const std::vector<BoneSamples>& samples,
     info.endCaps = s.endCaps;
     // A bone whose samples all lie on its axis still needs a support.
     const double radius = std::max(params.field.radiusScale * s.farthest, 1e-4 * diagonal);
-    layoutField(s.points, boneRestFrame(s.bone), radius, params.field.resolution, info);
+    layoutField(s.points, boneRestFrame(s.bone), radius, params.field.resolution, info,
+                params.field.boundMargin);
     total += static_cast<size_t>(indexBox(info).dim().x()) + 1;  // the fit counts as a slab
   }
 

@@ -50,6 +50,10 @@ void writeInfo(const BoneFieldInfo& info, const char* field, openvdb::GridBase& 
   grid.insertMeta("isoskin_bone_end", openvdb::Vec3DMetadata(toVdb(info.end)));
   grid.insertMeta("isoskin_box_min", openvdb::Vec3DMetadata(toVdb(info.boxMin)));
   grid.insertMeta("isoskin_box_max", openvdb::Vec3DMetadata(toVdb(info.boxMax)));
+  grid.insertMeta("isoskin_bound_capsule", openvdb::Vec3DMetadata(openvdb::Vec3d(
+                                               info.bound.z0, info.bound.z1, info.bound.radius)));
+  grid.insertMeta("isoskin_bound_box_min", openvdb::Vec3DMetadata(toVdb(info.bound.boxMin)));
+  grid.insertMeta("isoskin_bound_box_max", openvdb::Vec3DMetadata(toVdb(info.bound.boxMax)));
   grid.insertMeta("isoskin_samples", openvdb::Int64Metadata(int64_t(info.samples)));
   grid.insertMeta("isoskin_end_caps", openvdb::Int64Metadata(int64_t(info.endCaps)));
   grid.insertMeta("isoskin_fit_max_value", openvdb::DoubleMetadata(info.fit.maxValueResidual));
@@ -79,6 +83,12 @@ BoneFieldInfo readInfo(const openvdb::GridBase& grid, const std::string& path) {
   info.end = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_bone_end", path));
   info.boxMin = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_box_min", path));
   info.boxMax = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_box_max", path));
+  const glm::dvec3 capsule = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_bound_capsule", path));
+  info.bound.z0 = capsule.x;
+  info.bound.z1 = capsule.y;
+  info.bound.radius = capsule.z;
+  info.bound.boxMin = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_bound_box_min", path));
+  info.bound.boxMax = toGlm(meta<openvdb::Vec3d>(grid, "isoskin_bound_box_max", path));
   info.samples = size_t(meta<int64_t>(grid, "isoskin_samples", path));
   info.endCaps = size_t(meta<int64_t>(grid, "isoskin_end_caps", path));
   info.fit.maxValueResidual = meta<double>(grid, "isoskin_fit_max_value", path);
@@ -91,7 +101,8 @@ BoneFieldInfo readInfo(const openvdb::GridBase& grid, const std::string& path) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r)
       finite = finite && std::isfinite(info.restFrame[c][r]);
-  for (const glm::dvec3& v : {info.start, info.end, info.boxMin, info.boxMax})
+  for (const glm::dvec3& v : {info.start, info.end, info.boxMin, info.boxMax, capsule,
+                              info.bound.boxMin, info.bound.boxMax})
     finite = finite && std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
   if (!finite)
     throw InputError(path, "grid '" + grid.getName() +

@@ -16,6 +16,7 @@ add_executable(isoskin_unit_tests
   fields/bone_samples_test.cpp
   fields/bones_test.cpp
   fields/field_bake_test.cpp
+  fields/field_bound_test.cpp
   fields/hrbf_test.cpp
   fields/poisson_subset_test.cpp
   fields/rest_fit_test.cpp

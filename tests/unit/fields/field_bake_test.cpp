@@ -12,6 +12,7 @@
 #include "analytic_samples.h"
 #include "isoskin/base/error.h"
 #include "isoskin/fields/compact_support.h"
+#include "isoskin/fields/field_bound.h"
 #include "isoskin/fields/field_io.h"
 #include "isoskin/fields/iso_surface.h"
 #include "isoskin/rig/default_rig.h"
@@ -64,9 +65,13 @@ GridError gridError(CapsuleField& c) {
   double gradScale = 0.0;
   double gradErr = 0.0;
   for (const glm::dvec3& p : probes(4000)) {
-    glm::dvec3 gradD;
+    // What the bake samples: the HRBF clipped to the bound (bone-local = model z + 2, no
+    // rotation), through t_r.
+    glm::dvec3 gradD, gradB;
     const double d = c.hrbf.valueAndGradient(p, gradD);
-    FieldSample exact = compactField(d, gradD, c.info.radius);
+    const double db = boundedDistance(c.info.bound, p + glm::dvec3(0.0, 0.0, 2.0), d, gradD,
+                                      0.1 * c.info.radius, gradB);
+    FieldSample exact = compactField(db, gradB, c.info.radius);
     if (!c.field.inSupport(p)) exact = FieldSample{};  // f = 0 outside the box by definition
     const FieldSample got = sampler.sample(p);
     e.value = std::max(e.value, std::abs(got.value - exact.value));
@@ -77,18 +82,45 @@ GridError gridError(CapsuleField& c) {
   return e;
 }
 
-TEST(FieldBake, SupportBoxIsTheSamplesBoxGrownByR) {
-  const CapsuleField c = bakeCapsule(64, 0.8);
+TEST(FieldBake, SupportBoxIsTheBoundGrownByR) {
+  const double r = 0.8, margin = 0.25 * r;  // field.bound_margin 0.25 by default
+  const CapsuleField c = bakeCapsule(64, r);
   // Bone-local: origin at (0,0,-2), z along the bone, so local z = model z + 2.
-  double zMin = 1e9, zMax = -1e9;
+  double zMin = 1e9, zMax = -1e9, radial = 0.0;
   for (const glm::dvec3& p : test::capsuleSamples().points) {
     zMin = std::min(zMin, p.z + 2.0);
     zMax = std::max(zMax, p.z + 2.0);
+    radial = std::max(radial, std::hypot(p.x, p.y));
   }
-  EXPECT_NEAR(c.info.boxMin.z, zMin - 0.8, 1e-9);
-  EXPECT_NEAR(c.info.boxMax.z, zMax + 0.8, 1e-9);
-  EXPECT_NEAR(c.info.boxMax.x - c.info.boxMin.x, 2.0 + 1.6, 1e-2);
-  EXPECT_NEAR(c.info.voxelSize, (zMax - zMin + 1.6) / 64, 1e-9);
+  const FieldBound& b = c.info.bound;
+  EXPECT_NEAR(b.z0, zMin, 1e-9);
+  EXPECT_NEAR(b.z1, zMax, 1e-9);
+  EXPECT_NEAR(b.radius, radial + margin, 1e-9);
+  EXPECT_NEAR(b.boxMin.z, zMin - margin, 1e-9);
+  // The samples' box grown by margin + r, within the capsule grown by r.
+  EXPECT_NEAR(c.info.boxMin.z, zMin - margin - r, 1e-9);
+  EXPECT_NEAR(c.info.boxMax.z, zMax + margin + r, 1e-9);
+  EXPECT_NEAR(c.info.boxMax.x - c.info.boxMin.x, 2.0 * (radial + margin + r), 1e-2);
+  EXPECT_NEAR(c.info.voxelSize, (zMax - zMin + 2.0 * (margin + r)) / 64, 1e-9);
+}
+
+TEST(FieldBake, FieldVanishesOnTheSupportBoxFaces) {
+  // The grid ends where t_r has reached 0, so the field does not jump to the background there.
+  const CapsuleField c = bakeCapsule(64, 0.8);
+  const BoneFieldInfo& i = c.info;
+  FieldSampler sampler(c.field);
+  double worst = 0.0;
+  for (int a = 0; a <= 20; ++a)
+    for (int b = 0; b <= 20; ++b)
+      for (int face = 0; face < 6; ++face) {
+        glm::dvec3 t(a / 20.0, b / 20.0, face % 2);
+        if (face / 2 == 1) t = glm::dvec3(t.z, t.x, t.y);
+        if (face / 2 == 2) t = glm::dvec3(t.x, t.z, t.y);
+        const glm::dvec3 local = i.boxMin + t * (i.boxMax - i.boxMin);
+        const glm::dvec3 p(i.restFrame * glm::dvec4(local, 1.0));
+        worst = std::max(worst, sampler.sample(p).value);
+      }
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST(FieldBake, GridAgreesWithTheAnalyticFieldAndConvergesWithResolution) {

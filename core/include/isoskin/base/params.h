@@ -43,6 +43,9 @@ struct FieldParams {
   double radiusScale = 1.0;
   /// Voxels along the longest side of a bone's support box (8..256).
   int resolution = 64;
+  /// The HRBF is trusted up to this far (relative to r) outside the capsule and the box that
+  /// hold the bone's samples (fields/field_bound.h); beyond, the field falls to 0 within r.
+  double boundMargin = 0.25;
 };
 
 /// Which operator combines two bones' fields (DESIGN.md "Composition"; field_composition.h).

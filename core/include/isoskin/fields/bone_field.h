@@ -12,6 +12,7 @@
 
 #include "isoskin/base/params.h"
 #include "isoskin/fields/compact_support.h"
+#include "isoskin/fields/field_bound.h"
 #include "isoskin/fields/hrbf.h"
 
 namespace isoskin {
@@ -24,6 +25,7 @@ struct BoneFieldInfo {
   glm::dmat4 restFrame{1.0};            ///< bone-local to model rest frame (rigid; boneRestFrame)
   double radius = 0.0;                  ///< r of t_r, model units
   glm::dvec3 boxMin{0.0}, boxMax{0.0};  ///< support box, bone-local; f = 0 outside it
+  FieldBound bound;                     ///< where the HRBF is trusted (field_bound.h)
   double voxelSize = 0.0;               ///< model units
   size_t samples = 0;                   ///< HRBF centres, end caps included
   size_t endCaps = 0;

@@ -17,13 +17,16 @@
 
 namespace isoskin {
 
-/// The support box of samples `points` (model rest frame) in the frame `restFrame` (bone-local
-/// to model): their bounding box grown by `radius` on every side. Fills info.restFrame,
-/// radius, boxMin, boxMax and voxelSize = longest side / `resolution`.
+/// The bound and support box of samples `points` (model rest frame) in the frame `restFrame`
+/// (bone-local to model): info.bound is boundOfSamples with margin `boundMargin` x `radius`,
+/// and the support box the bound's box and capsule grown by `radius` (where t_r reaches 0).
+/// Fills info.restFrame, radius, bound, boxMin, boxMax and voxelSize = longest side /
+/// `resolution`.
 void layoutField(const std::vector<glm::dvec3>& points, const glm::dmat4& restFrame, double radius,
-                 int resolution, BoneFieldInfo& info);
+                 int resolution, BoneFieldInfo& info, double boundMargin = 0.25);
 
-/// Bakes f = t_r(hrbf) with r = info.radius and grad f at the voxel centres of info's box into
+/// Bakes f = t_r(d) with d the HRBF clipped to info.bound (boundedDistance, blend 0.1 r) and
+/// r = info.radius and grad f at the voxel centres of info's box into
 /// a value and a gradient grid. Constant regions (f = 0 outside, f = 1 deep inside) are stored
 /// as background or as tiles. Parallel over x slabs: `slabDone`, if given, is called after each
 /// (from any thread) and returns true to stop, and then an empty field is returned. Fills
