@@ -1,10 +1,15 @@
 # isoskin_core: the engine. No Qt and no VTK here.
+# OpenMesh (Debian libopenmesh-dev): the rest mesh's half-edge TriMesh, private to rig/.
+find_package(OpenMesh REQUIRED CONFIG)
+
 add_library(isoskin_core
   base/params.cpp
   rig/animation.cpp
   rig/default_rig.cpp
   rig/gltf_preflight.cpp
+  rig/half_edge_mesh.cpp
   rig/pose.cpp
+  rig/rest_mesh.cpp
   rig/rig.cpp
   rig/rig_import.cpp
   rig/rig_info.cpp
@@ -44,7 +49,11 @@ add_library(isoskin::core ALIAS isoskin_core)
 target_include_directories(isoskin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(isoskin_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE Eigen3::Eigen TBB::tbb assimp::assimp OpenVDB::openvdb isoskin_warnings)
+  PRIVATE Eigen3::Eigen TBB::tbb assimp::assimp OpenVDB::openvdb OpenMeshCore isoskin_warnings)
 # `#pragma omp simd` in the hot loops (HRBF evaluation) vectorises reductions without
 # -ffast-math and without the OpenMP runtime.
 target_compile_options(isoskin_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)
+# GCC 12 inlines OpenMesh's property push_back of a default (uninitialised) VectorT into
+# std::vector and warns maybe-uninitialized there: a false positive in the library's headers.
+set_source_files_properties(rig/half_edge_mesh.cpp PROPERTIES
+  COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "isoskin/fields/poisson_subset.h"
-#include "isoskin/rig/vertex_normals.h"
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 namespace {
@@ -23,8 +23,9 @@ glm::dvec3 closestOnSegment(const Bone& bone, const glm::dvec3& p) {
 void weldedGeometry(const Rig& rig, const std::vector<int>& dominant,
                     const std::vector<Bone>& bones, std::vector<glm::vec3>& positions,
                     std::vector<glm::vec3>& normals, std::vector<std::string>& warnings) {
-  positions = weldedRestPositions(rig);
-  normals = vertexNormals(positions, weldedTriangles(rig));
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  positions = mesh->positions;
+  normals = mesh->normals;
   std::vector<int> boneOfJoint(rig.joints.size(), -1);
   for (size_t b = 0; b < bones.size(); ++b)
     boneOfJoint[static_cast<size_t>(bones[b].joint)] = static_cast<int>(b);

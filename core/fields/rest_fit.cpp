@@ -4,13 +4,13 @@
 #include <cmath>
 #include <limits>
 
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 
 std::vector<RestFit> measureRestFit(const Rig& rig, const std::vector<BoneSamples>& samples,
                                     const BakedFields& fields) {
-  const std::vector<glm::vec3> welded = weldedRestPositions(rig);
+  const std::vector<glm::vec3> welded = restMeshOf(rig)->positions;
   std::vector<RestFit> out;
   for (const BoneSamples& s : samples) {
     const BoneField* field = fields.findJoint(s.bone.joint);

@@ -11,8 +11,7 @@
 
 #include "isoskin/base/error.h"
 #include "isoskin/fields/bones.h"
-#include "isoskin/rig/vertex_normals.h"
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
 namespace isoskin {
@@ -87,8 +86,9 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   threads_ = std::make_unique<Threads>(*field_);
 
   const size_t n = rig.welding.weldedCount;
-  representative_ = weldedRepresentatives(rig);
-  const std::vector<glm::vec3> restF = weldedRestPositions(rig);
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  representative_ = mesh->representative;
+  const std::vector<glm::vec3>& restF = mesh->positions;
   const std::vector<glm::dvec3> rest(restF.begin(), restF.end());
   iso_ = restIsoValues(*field_, rest);
 
@@ -107,8 +107,7 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
 
   // Rest tangent planes: the field's gradient where it is not flat (the plane the relaxation
   // will use when posed), the mesh normal elsewhere.
-  const std::vector<glm::uvec3> triangles = weldedTriangles(rig);
-  const std::vector<glm::vec3> meshNormals = vertexNormals(restF, triangles);
+  const std::vector<glm::vec3>& meshNormals = mesh->normals;
   std::vector<glm::dvec3> normals(n);
   GlobalField::Evaluator eval(*field_);
   for (size_t w = 0; w < n; ++w) {
@@ -121,7 +120,7 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
       normals[w] = glm::length(m) > 0.0 ? glm::normalize(m) : glm::dvec3(0, 0, 1);
     }
   }
-  rings_ = meanValueWeights(rest, triangles, normals);
+  rings_ = meanValueWeights(*mesh, rest, normals);
   home_.resize(n);
   for (size_t w = 0; w < n; ++w)
     home_[w] = eval.evaluate(rest[w]).bone;

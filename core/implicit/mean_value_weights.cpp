@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace isoskin {
 namespace {
@@ -13,28 +12,6 @@ double cross2(const glm::dvec2& a, const glm::dvec2& b) {
 
 std::vector<double> uniform(size_t n) {
   return std::vector<double>(n, n == 0 ? 0.0 : 1.0 / static_cast<double>(n));
-}
-
-// The fan around a vertex from its triangles' opposite edges (a -> b, counter-clockwise):
-// the ring in order when the edges close one loop, else empty.
-std::vector<uint32_t> orderFan(const std::vector<std::pair<uint32_t, uint32_t>>& edges) {
-  std::vector<uint32_t> ring;
-  if (edges.size() < 3) return ring;
-  for (size_t i = 0; i < edges.size(); ++i)
-    for (size_t j = i + 1; j < edges.size(); ++j)
-      if (edges[i].first == edges[j].first || edges[i].second == edges[j].second) return ring;
-  ring.push_back(edges[0].first);
-  uint32_t current = edges[0].second;
-  while (ring.size() < edges.size()) {
-    if (current == ring.front()) return {};  // closed early: more than one loop
-    ring.push_back(current);
-    const auto next = std::find_if(edges.begin(), edges.end(),
-                                   [current](const auto& e) { return e.first == current; });
-    if (next == edges.end()) return {};  // open fan: a boundary vertex
-    current = next->second;
-  }
-  if (current != ring.front()) return {};
-  return ring;
 }
 
 }  // namespace
@@ -70,40 +47,19 @@ std::vector<double> meanValueCoordinates(const std::vector<glm::dvec2>& polygon,
   return w;
 }
 
-OneRingWeights meanValueWeights(const std::vector<glm::dvec3>& positions,
-                                const std::vector<glm::uvec3>& triangles,
+OneRingWeights meanValueWeights(const RestMesh& mesh, const std::vector<glm::dvec3>& positions,
                                 const std::vector<glm::dvec3>& normals) {
-  const size_t n = positions.size();
-  // Triangles around each vertex, in compressed rows.
-  std::vector<uint32_t> count(n + 1, 0);
-  for (const glm::uvec3& t : triangles)
-    for (int c = 0; c < 3; ++c)
-      ++count[t[c] + 1];
-  for (size_t v = 0; v < n; ++v)
-    count[v + 1] += count[v];
-  std::vector<uint32_t> around(count.back());
-  std::vector<uint32_t> fill(count.begin(), count.end() - 1);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int c = 0; c < 3; ++c)
-      around[fill[triangles[t][c]]++] = static_cast<uint32_t>(t);
-
+  const size_t n = mesh.neighbours.vertexCount();
   OneRingWeights out;
   out.offsets.reserve(n + 1);
   out.closedFan.assign(n, false);
-  std::vector<std::pair<uint32_t, uint32_t>> edges;
+  std::vector<uint32_t> ring;
   for (size_t v = 0; v < n; ++v) {
-    edges.clear();
-    for (uint32_t k = count[v]; k < count[v + 1]; ++k) {
-      const glm::uvec3& t = triangles[around[k]];
-      const int c = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-      const uint32_t a = t[(c + 1) % 3], b = t[(c + 2) % 3];
-      if (a == v || b == v || a == b) continue;  // a collapsed triangle
-      edges.emplace_back(a, b);
-    }
-    std::vector<uint32_t> ring = orderFan(edges);
     std::vector<double> w;
-    if (!ring.empty()) {
+    if (mesh.fan[v] == VertexFan::Closed) {
       out.closedFan[v] = true;
+      ring.assign(mesh.fans.ids.begin() + mesh.fans.offsets[v],
+                  mesh.fans.ids.begin() + mesh.fans.offsets[v + 1]);
       // Project the ring on the rest tangent plane through v: 2D coordinates in (t1, t2).
       const glm::dvec3 nrm = normals[v];
       const glm::dvec3 helper = std::abs(nrm.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -121,12 +77,8 @@ OneRingWeights meanValueWeights(const std::vector<glm::dvec3>& positions,
       if (std::any_of(w.begin(), w.end(), [](double x) { return !(x >= 0.0); }))
         w = uniform(ring.size());
     } else {
-      for (const auto& e : edges) {
-        ring.push_back(e.first);
-        ring.push_back(e.second);
-      }
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      ring.assign(mesh.neighbours.ids.begin() + mesh.neighbours.offsets[v],
+                  mesh.neighbours.ids.begin() + mesh.neighbours.offsets[v + 1]);
       w = uniform(ring.size());
     }
     out.ids.insert(out.ids.end(), ring.begin(), ring.end());

@@ -2,27 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "isoskin/base/error.h"
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 namespace {
-
-uint32_t findRoot(std::vector<uint32_t>& parent, uint32_t v) {
-  while (parent[v] != v) {
-    parent[v] = parent[parent[v]];
-    v = parent[v];
-  }
-  return v;
-}
-
-bool degenerate(const glm::uvec3& t) {
-  return t.x == t.y || t.y == t.z || t.z == t.x;
-}
 
 /// Per component, the signed volume of its triangles over `positions`, each about the first
 /// vertex of the component's first triangle (the divergence theorem holds for any origin on a
@@ -65,61 +53,13 @@ QualityRest makeQualityRest(const Rig& rig) {
   rest.vertexCount = rig.vertexCount();
   rest.diagonal = rig.boundingDiagonal();
   rest.triangles = rig.triangles;
-  rest.weldedTriangles = weldedTriangles(rig);
-  const uint32_t welded = rig.welding.weldedCount;
   requireSize(rig.welding.toWelded.size(), rig.vertexCount(), "the welding");
-
-  rest.representative = weldedRepresentatives(rig);
-
-  // Components through shared welded vertices.
-  std::vector<uint32_t> parent(welded);
-  std::iota(parent.begin(), parent.end(), 0u);
-  for (const glm::uvec3& t : rest.weldedTriangles) {
-    const uint32_t r0 = findRoot(parent, t.x);
-    parent[findRoot(parent, t.y)] = r0;
-    parent[findRoot(parent, t.z)] = r0;
-  }
-  std::vector<uint32_t> componentOfRoot(welded, UINT32_MAX);
-  rest.triangleComponent.resize(rest.triangles.size());
-  for (size_t t = 0; t < rest.weldedTriangles.size(); ++t) {
-    uint32_t& c = componentOfRoot[findRoot(parent, rest.weldedTriangles[t].x)];
-    if (c == UINT32_MAX) c = static_cast<uint32_t>(rest.componentClosed.size());
-    if (c == rest.componentClosed.size()) rest.componentClosed.push_back(true);
-    rest.triangleComponent[t] = c;
-  }
-
-  // Edges: (u < v, +1 when used u -> v, -1 when v -> u, triangle's component). Sorting groups
-  // the uses of each undirected edge; closed means two uses in opposite directions.
-  struct Use {
-    uint32_t u, v;
-    int direction;
-    uint32_t component;
-  };
-  std::vector<Use> uses;
-  uses.reserve(3 * rest.weldedTriangles.size());
-  for (size_t t = 0; t < rest.weldedTriangles.size(); ++t) {
-    const glm::uvec3& tri = rest.weldedTriangles[t];
-    const uint32_t c = rest.triangleComponent[t];
-    if (degenerate(tri)) {
-      rest.componentClosed[c] = false;  // a collapsed triangle: not a clean closed surface
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1, c});
-    }
-  }
-  std::sort(uses.begin(), uses.end(),
-            [](const Use& l, const Use& r) { return l.u != r.u ? l.u < r.u : l.v < r.v; });
-  for (size_t i = 0; i < uses.size();) {
-    size_t j = i;
-    int direction = 0;
-    while (j < uses.size() && uses[j].u == uses[i].u && uses[j].v == uses[i].v)
-      direction += uses[j++].direction;
-    if (j - i != 2 || direction != 0) rest.componentClosed[uses[i].component] = false;
-    rest.edges.emplace_back(uses[i].u, uses[i].v);
-    i = j;
-  }
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  rest.weldedTriangles = mesh->triangles;
+  rest.representative = mesh->representative;
+  rest.edges = mesh->edges;
+  rest.triangleComponent = mesh->triangleComponent;
+  rest.componentClosed = mesh->componentClosed;
   rest.restEdgeLengths.reserve(rest.edges.size());
   for (const glm::uvec2& e : rest.edges)
     rest.restEdgeLengths.push_back(

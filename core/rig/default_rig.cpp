@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "isoskin/base/error.h"
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 namespace {
@@ -106,7 +106,8 @@ Rig makeArmRig(const ArmRigParams& p) {
   rig.clips.push_back(rotationClip("twist", 1, {0, 0, 1}, p.twistDegrees, p.clipSeconds));
   rig.meshes.push_back({"arm", 0, static_cast<uint32_t>(rig.vertexCount()), 0,
                         static_cast<uint32_t>(rig.triangles.size())});
-  rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal());
+  std::vector<std::string> none;  // a closed manifold tube: no topology warnings
+  weldAndBuildMesh(rig, none);
   validateRig(rig, "default rig");
   return rig;
 }

@@ -14,8 +14,8 @@
 #include "isoskin/base/error.h"
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/gltf_preflight.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/weights.h"
-#include "isoskin/rig/weld.h"
 
 namespace isoskin {
 namespace {
@@ -447,7 +447,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
 
   size_t matched = 0;
   rig.clips = convertClips(*scene, rig, path, report, matched);
-  rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal());
+  weldAndBuildMesh(rig, report.warnings);
   validateRig(rig, path);
   return rig;
 }

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 
@@ -30,6 +33,15 @@ nlohmann::json rigInfoJson(const Rig& rig, const ImportReport& report) {
   j["welded_vertices"] = rig.welding.weldedCount;
   j["triangles"] = rig.triangles.size();
   j["bounding_diagonal"] = rig.boundingDiagonal();
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  const MeshTopology& t = mesh->topology;
+  j["topology"] = {{"open_edges", t.boundaryEdges},
+                   {"non_manifold_edges", t.nonManifoldEdges},
+                   {"non_manifold_vertices", t.nonManifoldVertices},
+                   {"collapsed_triangles", t.collapsedTriangles},
+                   {"split_vertices", t.splitVertices},
+                   {"pieces", t.components},
+                   {"closed_pieces", t.closedComponents}};
   j["meshes"] = json::array();
   for (const SourceMesh& m : rig.meshes)
     j["meshes"].push_back({{"name", m.name},
@@ -85,6 +97,11 @@ std::string rigInfoText(const Rig& rig, const ImportReport& report) {
   out << "  triangles  " << rig.triangles.size() << "\n";
   out << "  meshes     " << rig.meshes.size() << "\n";
   out << "  joints     " << rig.joints.size() << "\n";
+  const nlohmann::json& t = j["topology"];
+  out << "  topology   " << t["pieces"].get<size_t>() << " piece(s), "
+      << t["closed_pieces"].get<size_t>() << " closed; " << t["open_edges"].get<size_t>()
+      << " open edges, " << t["non_manifold_edges"].get<size_t>() << " non-manifold edges, "
+      << t["non_manifold_vertices"].get<size_t>() << " non-manifold vertices\n";
   char buf[128];
   std::snprintf(buf, sizeof buf, "  size       %.4g (bounding-box diagonal)\n",
                 static_cast<double>(rig.boundingDiagonal()));

@@ -5,7 +5,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 namespace {
@@ -103,7 +103,8 @@ Rig subdivideRig(const Rig& rig) {
     m.triangleCount = static_cast<uint32_t>(out.triangles.size()) - m.firstTriangle;
     if (!rig.meshes.empty()) out.meshes.push_back(m);
   }
-  out.welding = weldByPosition(out.restPositions, 1e-6f * out.boundingDiagonal());
+  std::vector<std::string> known;  // the input's problems, reported when it was loaded
+  weldAndBuildMesh(out, known);
   return out;
 }
 

@@ -35,27 +35,4 @@ Welding weldByPosition(const std::vector<glm::vec3>& positions, float tolerance)
   return w;
 }
 
-std::vector<glm::uvec3> weldedTriangles(const Rig& rig) {
-  std::vector<glm::uvec3> t;
-  t.reserve(rig.triangles.size());
-  const auto& map = rig.welding.toWelded;
-  for (const glm::uvec3& tri : rig.triangles)
-    t.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
-  return t;
-}
-
-std::vector<uint32_t> weldedRepresentatives(const Rig& rig) {
-  std::vector<uint32_t> first(rig.welding.weldedCount, 0);
-  for (size_t v = rig.vertexCount(); v-- > 0;)  // backwards, so the first duplicate wins
-    first[rig.welding.toWelded[v]] = static_cast<uint32_t>(v);
-  return first;
-}
-
-std::vector<glm::vec3> weldedRestPositions(const Rig& rig) {
-  std::vector<glm::vec3> positions;
-  for (uint32_t v : weldedRepresentatives(rig))
-    positions.push_back(rig.restPositions[v]);
-  return positions;
-}
-
 }  // namespace isoskin

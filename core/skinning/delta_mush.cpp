@@ -1,6 +1,5 @@
 #include "isoskin/skinning/delta_mush.h"
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -8,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "isoskin/base/error.h"
-#include "isoskin/rig/weld.h"
+#include "isoskin/rig/vertex_normals.h"
 #include "isoskin/skinning/skinning.h"
 
 namespace isoskin {
@@ -43,27 +42,7 @@ glm::dmat3 localFrame(const glm::dvec3& p, const glm::dvec3& normal, const uint3
 
 }  // namespace
 
-VertexNeighbours vertexNeighbours(const std::vector<glm::uvec3>& triangles, size_t vertexCount) {
-  std::vector<std::vector<uint32_t>> rings(vertexCount);
-  for (const glm::uvec3& t : triangles)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a == b) continue;
-      rings[a].push_back(b);
-      rings[b].push_back(a);
-    }
-  VertexNeighbours n;
-  n.offsets.reserve(vertexCount + 1);
-  for (std::vector<uint32_t>& r : rings) {
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-    n.ids.insert(n.ids.end(), r.begin(), r.end());
-    n.offsets.push_back(static_cast<uint32_t>(n.ids.size()));
-  }
-  return n;
-}
-
-void smoothUniform(const VertexNeighbours& neighbours, int iterations, float step,
+void smoothUniform(const VertexRows& neighbours, int iterations, float step,
                    std::vector<glm::dvec3>& positions) {
   std::vector<glm::dvec3> next(positions.size());
   const double lambda = step;
@@ -94,37 +73,28 @@ DeltaMushDeformer::DeltaMushDeformer(const Rig& rig, const DeltaMushParams& para
                      "iterations must be in 0..10000, got " + std::to_string(params.iterations));
   if (!(params.step > 0.0f) || params.step > 1.0f)
     throw InputError("delta mush", "step must be in (0, 1], got " + std::to_string(params.step));
-  weldedTriangles_ = weldedTriangles(rig);
-  const uint32_t welded = rig.welding.weldedCount;
-  representative_ = weldedRepresentatives(rig);
-  neighbours_ = vertexNeighbours(weldedTriangles_, welded);
-
-  std::vector<glm::dvec3> rest(welded), smoothed(welded);
-  for (uint32_t w = 0; w < welded; ++w)
-    rest[w] = glm::dvec3(rig.restPositions[representative_[w]]);
-  smoothed = rest;
+  mesh_ = restMeshOf(rig);
+  const std::vector<glm::dvec3> rest(mesh_->positions.begin(), mesh_->positions.end());
+  const size_t welded = rest.size();
+  std::vector<glm::dvec3> smoothed = rest;
   const std::vector<glm::dmat3> frames = smoothAndFrame(smoothed);
   deltas_.resize(welded);
-  for (uint32_t w = 0; w < welded; ++w)
+  for (size_t w = 0; w < welded; ++w)
     deltas_[w] = glm::transpose(frames[w]) * (rest[w] - smoothed[w]);
 }
 
 std::vector<glm::dmat3> DeltaMushDeformer::smoothAndFrame(std::vector<glm::dvec3>& welded) const {
-  smoothUniform(neighbours_, params_.iterations, params_.step, welded);
-  std::vector<glm::dvec3> normals(welded.size(), glm::dvec3(0.0));
-  for (const glm::uvec3& t : weldedTriangles_) {
-    const glm::dvec3 n = glm::cross(welded[t.y] - welded[t.x], welded[t.z] - welded[t.x]);
-    normals[t.x] += n;
-    normals[t.y] += n;
-    normals[t.z] += n;
-  }
+  const VertexRows& rings = mesh_->neighbours;
+  smoothUniform(rings, params_.iterations, params_.step, welded);
+  std::vector<glm::dvec3> normals;
+  vertexNormalSums(welded, mesh_->triangles, normals);
   std::vector<glm::dmat3> frames(welded.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, welded.size(), 1024),
                     [&](const tbb::blocked_range<size_t>& range) {
                       for (size_t v = range.begin(); v != range.end(); ++v) {
-                        const uint32_t b = neighbours_.offsets[v], e = neighbours_.offsets[v + 1];
-                        frames[v] = localFrame(welded[v], normals[v], neighbours_.ids.data() + b,
-                                               e - b, welded);
+                        const uint32_t b = rings.offsets[v], e = rings.offsets[v + 1];
+                        frames[v] =
+                            localFrame(welded[v], normals[v], rings.ids.data() + b, e - b, welded);
                       }
                     });
   return frames;
@@ -132,10 +102,11 @@ std::vector<glm::dmat3> DeltaMushDeformer::smoothAndFrame(std::vector<glm::dvec3
 
 void DeltaMushDeformer::deform(const Pose& pose, std::vector<glm::vec3>& out) {
   skinLbs(rig_, skinningMatrices(rig_, pose), skinned_);
-  const size_t welded = representative_.size();
+  const std::vector<uint32_t>& representative = mesh_->representative;
+  const size_t welded = representative.size();
   std::vector<glm::dvec3> p(welded);
   for (size_t w = 0; w < welded; ++w)
-    p[w] = glm::dvec3(skinned_[representative_[w]]);
+    p[w] = glm::dvec3(skinned_[representative[w]]);
   const std::vector<glm::dmat3> frames = smoothAndFrame(p);
   for (size_t w = 0; w < welded; ++w)
     p[w] += frames[w] * deltas_[w];

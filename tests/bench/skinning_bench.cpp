@@ -1,5 +1,5 @@
-// LBS, DQS and implicit-skinning time per frame on the shared models (mannequiny is the goal's
-// model), on mannequiny subdivided once (subdivideRig: about 4x its welded vertices, to read
+// LBS, DQS, Delta Mush and implicit-skinning time per frame on the shared models (mannequiny is the
+// goal's model), on mannequiny subdivided once (subdivideRig: about 4x its welded vertices, to read
 // how the cost grows with the mesh) and on the default arm. The implicit deformer's fields are
 // baked once, outside the timing, the first time its benchmark runs. After the runs a table
 // gives each model's ms/frame with the ratio to LBS, and the subdivided model's vertex and time
@@ -24,6 +24,7 @@
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig_import.h"
 #include "isoskin/rig/subdivide.h"
+#include "isoskin/skinning/delta_mush.h"
 #include "isoskin/skinning/skinning.h"
 
 namespace {
@@ -45,6 +46,24 @@ void run(benchmark::State& state, const Rig& rig, bool dqs) {
   state.counters["vertices/s"] = benchmark::Counter(
       static_cast<double>(rig.vertexCount()) * static_cast<double>(state.iterations()),
       benchmark::Counter::kIsRate);
+}
+
+// Delta Mush (LBS, then smoothing and the rest deltas): the same playback; the deformer (its rest
+// smoothing) is made once, outside the timing.
+void runDeltaMush(benchmark::State& state, const Rig& rig) {
+  static std::map<const Rig*, std::unique_ptr<DeltaMushDeformer>> deformers;
+  std::unique_ptr<DeltaMushDeformer>& d = deformers[&rig];
+  if (!d) d = std::make_unique<DeltaMushDeformer>(rig);
+  const AnimationClip* clip = rig.clips.empty() ? nullptr : &rig.clips.front();
+  std::vector<glm::vec3> out;
+  float t = 0.0f;
+  for (auto _ : state) {
+    const Pose pose = clip ? clipPose(rig, *clip, t) : restPose(rig);
+    d->deform(pose, out);
+    benchmark::DoNotOptimize(out.data());
+    t = clip && t + 1.0f / 30.0f < clip->duration ? t + 1.0f / 30.0f : 0.0f;
+  }
+  state.counters["vertices"] = static_cast<double>(rig.vertexCount());
 }
 
 // The implicit deformer: the same playback, base skinning included.
@@ -102,6 +121,10 @@ void registerRig(const std::string& name, const Rig* rig) {
                                [rig](benchmark::State& s) { run(s, *rig, true); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
+  benchmark::RegisterBenchmark(("deltamush/" + name).c_str(),
+                               [rig](benchmark::State& s) { runDeltaMush(s, *rig); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   registerImplicit(name, rig);
 }
 
@@ -137,13 +160,14 @@ void printTable(const std::map<std::string, double>& ms) {
     const auto it = ms.find(method + "/" + model);
     return it == ms.end() ? -1.0 : it->second;
   };
-  std::printf("\n%-16s %8s %8s %10s %10s %10s %9s %9s\n", "model", "vertices", "welded", "lbs ms",
-              "dqs ms", "impl. ms", "dqs/lbs", "impl/lbs");
+  std::printf("\n%-16s %8s %8s %10s %10s %10s %10s %9s %9s\n", "model", "vertices", "welded",
+              "lbs ms", "dqs ms", "mush ms", "impl. ms", "dqs/lbs", "impl/lbs");
   for (const Model& m : models()) {
     const double l = time("lbs", m.name), d = time("dqs", m.name), i = time("implicit", m.name);
-    if (l < 0.0 && d < 0.0 && i < 0.0) continue;
-    std::printf("%-16s %8zu %8zu %10.3f %10.3f %10.2f %9.1f %9.1f\n", m.name.c_str(), m.vertices,
-                m.welded, l, d, i, l > 0.0 ? d / l : 0.0, l > 0.0 ? i / l : 0.0);
+    const double dm = time("deltamush", m.name);
+    if (l < 0.0 && d < 0.0 && i < 0.0 && dm < 0.0) continue;
+    std::printf("%-16s %8zu %8zu %10.3f %10.3f %10.3f %10.2f %9.1f %9.1f\n", m.name.c_str(),
+                m.vertices, m.welded, l, d, dm, i, l > 0.0 ? d / l : 0.0, l > 0.0 ? i / l : 0.0);
   }
   // Growth with the mesh: the subdivided models against their originals.
   for (const Model& sub : models()) {
@@ -156,7 +180,7 @@ void printTable(const std::map<std::string, double>& ms) {
     std::printf("%s / %s: vertices x%.2f (welded x%.2f); time", sub.name.c_str(), base.c_str(),
                 static_cast<double>(sub.vertices) / static_cast<double>(orig->vertices),
                 static_cast<double>(sub.welded) / static_cast<double>(orig->welded));
-    for (const char* method : {"lbs", "dqs", "implicit"}) {
+    for (const char* method : {"lbs", "dqs", "deltamush", "implicit"}) {
       const double a = time(method, base), b = time(method, sub.name);
       if (a > 0.0 && b > 0.0) std::printf(" %s x%.2f", method, b / a);
     }

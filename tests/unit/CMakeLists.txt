@@ -6,6 +6,7 @@ add_executable(isoskin_unit_tests
   rig/animation_test.cpp
   rig/default_rig_test.cpp
   rig/pose_test.cpp
+  rig/rest_mesh_test.cpp
   rig/rig_import_bad_input_test.cpp
   rig/rig_import_test.cpp
   rig/subdivide_test.cpp

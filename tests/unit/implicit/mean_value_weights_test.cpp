@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/weld.h"
 
 namespace isoskin {
@@ -61,10 +62,13 @@ TEST(MeanValueWeights, PlanarOneRingReproducesItsCentre) {
   const glm::dvec3 v0 = pos[0];
   for (const glm::dvec2& q : starPolygon())
     pos.push_back(centre + q.x * t1 + q.y * t2);
-  std::vector<glm::uvec3> tris;
+  Rig fan;  // the topology; the weights use the double positions
+  fan.restPositions.assign(pos.begin(), pos.end());
   for (uint32_t i = 0; i < 7; ++i)
-    tris.emplace_back(0, 1 + i, 1 + (i + 1) % 7);
-  const OneRingWeights rw = meanValueWeights(pos, tris, std::vector<glm::dvec3>(pos.size(), n));
+    fan.triangles.emplace_back(0, 1 + i, 1 + (i + 1) % 7);
+  fan.welding = weldByPosition(fan.restPositions, 0.0f);
+  const OneRingWeights rw =
+      meanValueWeights(*restMeshOf(fan), pos, std::vector<glm::dvec3>(pos.size(), n));
   ASSERT_TRUE(rw.closedFan[0]);
   glm::dvec3 sum(0.0);
   for (uint32_t k = rw.offsets[0]; k < rw.offsets[1]; ++k)
@@ -85,7 +89,7 @@ TEST(MeanValueWeights, ArmRingsAreClosedFans) {
   for (const glm::dvec3& p : pos)
     normals.push_back(glm::length(glm::dvec2(p)) > 0.5 ? glm::normalize(glm::dvec3(p.x, p.y, 0))
                                                        : glm::dvec3(0, 0, p.z > 5 ? 1 : -1));
-  const OneRingWeights rw = meanValueWeights(pos, weldedTriangles(arm), normals);
+  const OneRingWeights rw = meanValueWeights(*restMeshOf(arm), pos, normals);
   ASSERT_EQ(rw.vertexCount(), arm.vertexCount());
   for (size_t v = 0; v < rw.vertexCount(); ++v) {
     EXPECT_TRUE(rw.closedFan[v]) << v;

@@ -2,14 +2,15 @@
 
 #include <iostream>
 #include <map>
+#include <memory>
 #include <utility>
 
 #include <gtest/gtest.h>
 
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/pose.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig_import.h"
-#include "isoskin/rig/weld.h"
 #include "isoskin/skinning/skinning.h"
 #include "test_models.h"
 
@@ -19,7 +20,8 @@ namespace {
 /// Triangles per welded edge: 2 for every edge of a closed mesh.
 std::map<std::pair<uint32_t, uint32_t>, int> edgeUse(const Rig& rig) {
   std::map<std::pair<uint32_t, uint32_t>, int> use;
-  for (const glm::uvec3& t : weldedTriangles(rig))
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  for (const glm::uvec3& t : mesh->triangles)
     for (int c = 0; c < 3; ++c) {
       const uint32_t a = t[c], b = t[(c + 1) % 3];
       ++use[{std::min(a, b), std::max(a, b)}];

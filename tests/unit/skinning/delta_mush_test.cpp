@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/pose.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/weld.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -62,8 +64,14 @@ Rig armWithSeam() {
 }
 
 TEST(DeltaMush, NeighboursAreTheOneRings) {
-  // Two triangles sharing an edge, and a collapsed one.
-  const VertexNeighbours n = vertexNeighbours({{0, 1, 2}, {2, 1, 3}, {3, 3, 4}}, 6);
+  // Two triangles sharing an edge, and a collapsed one, over six distinct positions.
+  Rig rig;
+  for (int i = 0; i < 6; ++i)
+    rig.restPositions.emplace_back(i, i * i, 0);
+  rig.triangles = {{0, 1, 2}, {2, 1, 3}, {3, 3, 4}};
+  rig.welding = weldByPosition(rig.restPositions, 0.0f);
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  const VertexRows& n = mesh->neighbours;
   ASSERT_EQ(n.vertexCount(), 6u);
   auto ring = [&](uint32_t v) {
     return std::vector<uint32_t>(n.ids.begin() + n.offsets[v], n.ids.begin() + n.offsets[v + 1]);
@@ -79,7 +87,7 @@ TEST(DeltaMush, PlainSmoothingShrinksTheArm) {
   // The reason for the deltas: uniform Laplacian smoothing alone pulls the cylinder in.
   const Rig arm = makeArmRig();
   std::vector<glm::dvec3> p(arm.restPositions.begin(), arm.restPositions.end());
-  smoothUniform(vertexNeighbours(arm.triangles, arm.vertexCount()), 10, 0.5f, p);
+  smoothUniform(restMeshOf(arm)->neighbours, 10, 0.5f, p);
   const double r = std::hypot(p[40 * 32].x, p[40 * 32].y);
   std::printf("elbow ring radius after 10 smoothing steps: %.6f\n", r);
   EXPECT_LT(r, 0.999);

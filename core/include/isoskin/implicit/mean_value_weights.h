@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/rig/rest_mesh.h"
+
 namespace isoskin {
 
 /// Mean-value coordinates of `x` with respect to the closed polygon `polygon` (in order, either
@@ -26,18 +28,19 @@ struct OneRingWeights {
   std::vector<uint32_t> offsets{0};
   std::vector<uint32_t> ids;
   std::vector<double> weights;
-  /// Per vertex: true when its triangles close a single fan (an interior, manifold vertex).
+  /// Per vertex: true when its triangles close a single fan (an interior, manifold vertex:
+  /// VertexFan::Closed).
   std::vector<bool> closedFan;
 
   size_t vertexCount() const { return offsets.size() - 1; }
 };
 
-/// For every vertex of `triangles` over `positions` (welded topology, so seam duplicates are
-/// one vertex): its one-ring in fan order and the mean-value coordinates of the vertex with
-/// respect to the ring projected on the plane through it with normal `normals[v]` (unit).
-/// Boundary and non-manifold vertices get uniform weights over their neighbours.
-OneRingWeights meanValueWeights(const std::vector<glm::dvec3>& positions,
-                                const std::vector<glm::uvec3>& triangles,
+/// For every welded vertex of `mesh` (seam duplicates are one vertex), at `positions` (one per
+/// welded vertex, usually mesh.positions): its ring in fan order (RestMesh::fans) and the
+/// mean-value coordinates of the vertex with respect to the ring projected on the plane through
+/// it with normal `normals[v]` (unit). Boundary and non-manifold vertices get uniform weights
+/// over their one-ring (RestMesh::neighbours), and so do rings that fold over in the plane.
+OneRingWeights meanValueWeights(const RestMesh& mesh, const std::vector<glm::dvec3>& positions,
                                 const std::vector<glm::dvec3>& normals);
 
 }  // namespace isoskin

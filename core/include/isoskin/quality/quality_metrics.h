@@ -25,7 +25,8 @@
 
 namespace isoskin {
 
-/// What the metrics need from the rest pose, computed once per rig.
+/// What the metrics need from the rest pose, computed once per rig. The topology (welded
+/// triangles, edges, components and which are closed) is the rig's rest mesh (rest_mesh.h).
 struct QualityRest {
   size_t vertexCount = 0;                   // the rig's vertex count (file order)
   float diagonal = 0.0f;                    // rest bounding-box diagonal (model units)

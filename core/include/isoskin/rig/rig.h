@@ -9,6 +9,7 @@
 // differ in scale by 100x, so algorithms use lengths relative to the bounding-box diagonal.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@
 #include "isoskin/rig/transform.h"
 
 namespace isoskin {
+
+struct RestMesh;  // rest_mesh.h
 
 /// A node of the transform hierarchy: a joint, or a node above joints (an armature, a root
 /// that carries the character's motion, a helper between two joints). Clips animate nodes.
@@ -73,6 +76,10 @@ struct Rig {
   std::vector<AnimationClip> clips;
   std::vector<SourceMesh> meshes;  // the map back to the file's layout
   Welding welding;
+  /// The welded rest mesh (rest_mesh.h: one-rings, fans, edges, components, normals), built
+  /// with the welding by weldAndBuildMesh. Read it through restMeshOf(rig), which builds a new
+  /// one where the rig was edited since.
+  std::shared_ptr<const RestMesh> mesh;
 
   size_t vertexCount() const { return restPositions.size(); }
   /// Index of the joint with that name, or -1.

@@ -1,6 +1,7 @@
 #pragma once
-// Normals of the welded rest mesh: the HRBF samples' normals (DESIGN.md "Samples"). Files such
-// as Fox.glb carry none, and seam duplicates carry split ones, so they are always computed.
+// Area-weighted vertex normals: the rest mesh's (rest_mesh.h, the HRBF samples' normals,
+// DESIGN.md "Samples"; files such as Fox.glb carry none and seams carry split ones, so they are
+// always computed) and Delta Mush's on each smoothed frame.
 
 #include <vector>
 
@@ -8,9 +9,11 @@
 
 namespace isoskin {
 
-/// Area-weighted unit normals, one per position, from counter-clockwise `triangles` (indices
-/// into `positions`). A vertex in no triangle, or whose triangles cancel, gets (0, 0, 0).
-std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions,
-                                     const std::vector<glm::uvec3>& triangles);
+/// Per position, the sum of cross(b - a, c - a) over the counter-clockwise `triangles` (a, b, c)
+/// it is a corner of: the area-weighted normal, not normalised (each term's length is twice the
+/// triangle's area, so a collapsed triangle adds exactly zero). Fills `sums` with one entry per
+/// position; sums in triangle order, so the result is the same bits on every run.
+void vertexNormalSums(const std::vector<glm::dvec3>& positions,
+                      const std::vector<glm::uvec3>& triangles, std::vector<glm::dvec3>& sums);
 
 }  // namespace isoskin

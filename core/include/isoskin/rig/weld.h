@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "isoskin/rig/rig.h"
+#include "isoskin/rig/rig.h"  // Welding
 
 namespace isoskin {
 
@@ -13,14 +13,5 @@ namespace isoskin {
 /// bounding diagonal). Positions that are bit-identical always weld. The welded id of a vertex
 /// is the order of first appearance, so welding is deterministic.
 Welding weldByPosition(const std::vector<glm::vec3>& positions, float tolerance);
-
-/// Triangles re-indexed to welded ids.
-std::vector<glm::uvec3> weldedTriangles(const Rig& rig);
-
-/// Per welded id: the first file vertex welded to it (rig.welding.weldedCount entries).
-std::vector<uint32_t> weldedRepresentatives(const Rig& rig);
-
-/// Per welded id: the rest position of its first file vertex (model rest frame).
-std::vector<glm::vec3> weldedRestPositions(const Rig& rig);
 
 }  // namespace isoskin

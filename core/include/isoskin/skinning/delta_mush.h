@@ -3,20 +3,22 @@
 // preserving detail", DigiPro 2014), a comparison method for the quality metrics.
 //
 // Rest: smooth the rest mesh with `iterations` steps of uniform Laplacian smoothing on the
-// welded topology, p <- p + step (mean of the one-ring - p), and store each vertex's offset from
-// its smoothed position (the "delta") in a local frame of the smoothed mesh: the area-weighted
-// vertex normal, a tangent toward the first one-ring neighbour projected on the tangent plane,
-// and their cross product. Per frame: skin with LBS, smooth the skinned mesh the same way,
-// rebuild the frames on it and add the deltas back, rotated into them. Smoothing alone shrinks
-// the mesh; the deltas put the detail (and the volume the smoothing took) back, so the rest
-// pose is a fixed point. All work is on welded ids and scattered back to the file's vertices,
-// so seam duplicates move identically.
+// welded topology (the rig's rest mesh, rest_mesh.h), p <- p + step (mean of the one-ring - p),
+// and store each vertex's offset from its smoothed position (the "delta") in a local frame of
+// the smoothed mesh: the area-weighted vertex normal, a tangent toward the first one-ring
+// neighbour projected on the tangent plane, and their cross product. Per frame: skin with LBS,
+// smooth the skinned mesh the same way, rebuild the frames on it and add the deltas back,
+// rotated into them. Smoothing alone shrinks the mesh; the deltas put the detail (and the
+// volume the smoothing took) back, so the rest pose is a fixed point. All work is on welded ids
+// and scattered back to the file's vertices, so seam duplicates move identically.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
 
@@ -31,23 +33,11 @@ struct DeltaMushParams {
   float step = 0.5f;
 };
 
-/// One-ring neighbours in compressed rows: the neighbours of vertex v are
-/// ids[offsets[v] .. offsets[v + 1]), sorted ascending, each once.
-struct VertexNeighbours {
-  std::vector<uint32_t> offsets{0};  // size vertexCount + 1
-  std::vector<uint32_t> ids;
-
-  size_t vertexCount() const { return offsets.size() - 1; }
-};
-
-/// The one-rings of `triangles` (indices below `vertexCount`); repeated ids in a triangle
-/// (collapsed triangles) add no self-neighbour.
-VertexNeighbours vertexNeighbours(const std::vector<glm::uvec3>& triangles, size_t vertexCount);
-
 /// `iterations` steps of uniform Laplacian smoothing with step `step` (Jacobi: each step reads
 /// the previous one's positions, so the result does not depend on vertex order or threads).
-/// Vertices without neighbours stay. `positions` has neighbours.vertexCount() entries.
-void smoothUniform(const VertexNeighbours& neighbours, int iterations, float step,
+/// Vertices without neighbours stay. `positions` has neighbours.vertexCount() entries (the rest
+/// mesh's one-rings: RestMesh::neighbours).
+void smoothUniform(const VertexRows& neighbours, int iterations, float step,
                    std::vector<glm::dvec3>& positions);
 
 /// The Delta Mush deformer over LBS. Throws InputError for parameters out of range
@@ -65,11 +55,9 @@ class DeltaMushDeformer : public Deformer {
 
   const Rig& rig_;
   DeltaMushParams params_;
-  std::vector<glm::uvec3> weldedTriangles_;
-  std::vector<uint32_t> representative_;  // per welded id: its first file vertex
-  VertexNeighbours neighbours_;
-  std::vector<glm::dvec3> deltas_;  // per welded id, in its rest frame
-  std::vector<glm::vec3> skinned_;  // scratch
+  std::shared_ptr<const RestMesh> mesh_;  // welded triangles, one-rings, representatives
+  std::vector<glm::dvec3> deltas_;        // per welded id, in its rest frame
+  std::vector<glm::vec3> skinned_;        // scratch
 };
 
 }  // namespace isoskin
