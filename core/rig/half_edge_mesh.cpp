@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -66,6 +67,13 @@ bool fits(const TriMesh& m, const VertexHandle (&v)[3], unsigned fresh) {
   return true;
 }
 
+/// Adds the face `v` of file triangle `triangle` (fits() said it goes in).
+void addFace(HalfEdgeMesh& he, const VertexHandle (&v)[3], uint32_t triangle) {
+  if (!he.mesh.add_face(v[0], v[1], v[2]).is_valid())
+    throw std::logic_error("rest mesh: OpenMesh refused a triangle its own tests accept");
+  he.triangle.push_back(triangle);
+}
+
 /// Adds a triangle that did not fit as given: per corner the choices are the vertex itself, one
 /// of its latest split copies, or a new copy; the choice with the fewest new copies, then the
 /// fewest replaced corners, wins (ties: the first in that order).
@@ -111,8 +119,7 @@ void addWithSplits(HalfEdgeMesh& he, std::vector<std::vector<uint32_t>>& copies,
     }
     v[k] = VertexHandle(static_cast<int>(pick[k]));
   }
-  he.mesh.add_face(v[0], v[1], v[2]);
-  he.triangle.push_back(triangle);
+  addFace(he, v, triangle);
   if (best.second > 0) ++he.splitTriangles;
 }
 
@@ -141,8 +148,7 @@ HalfEdgeMesh build(const std::vector<glm::vec3>& positions,
       waiting.push_back(t);
       continue;
     }
-    he.mesh.add_face(v[0], v[1], v[2]);
-    he.triangle.push_back(t);
+    addFace(he, v, t);
   }
   std::vector<std::vector<uint32_t>> copies(n);
   for (uint32_t t : waiting)

@@ -8,9 +8,9 @@
 // arrays, never half-edge walks. OpenMesh stays out of this header.
 //
 // Non-manifold input. OpenMesh refuses a triangle that would give an edge a third triangle or a
-// second one wound the same way, or close a vertex that is already closed. Such a triangle is
+// second one wound the same way, or touch a vertex whose fan is closed already. Such a triangle is
 // added after all the others, with as few of its corners as possible replaced by split copies
-// of their vertices (HalfEdgeMesh); the flat arrays map the copies back to the welded vertex,
+// of their vertices (readHalfEdgeMesh); the flat arrays map the copies back to the welded vertex,
 // so nothing is lost: the one-rings hold every triangle's edges, the normals every triangle's
 // area, and the edge counts judge every welded edge by all of its triangles. A triangle whose
 // corners weld together (it has no area) stays out of the half-edge mesh (OpenMesh asserts on
@@ -65,7 +65,7 @@ struct RestMesh {
   // Per welded vertex (weldedCount entries).
   std::vector<uint32_t> representative;  // the first file vertex welded to it
   std::vector<glm::vec3> positions;      // its rest position (model frame, the representative's)
-  /// Area-weighted unit normals at rest (vertexNormalSums, normalised); (0, 0, 0) where the
+  /// Area-weighted unit normals at rest (vertex_normals.h, normalised); (0, 0, 0) where the
   /// triangles cancel or there are none.
   std::vector<glm::vec3> normals;
   /// One-ring: the welded vertices sharing a triangle edge with v, ascending, each once.
