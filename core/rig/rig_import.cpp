@@ -11,8 +11,8 @@
 #include "assimp_scene.h"
 #include "isoskin/base/error.h"
 #include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/weights.h"
-#include "isoskin/rig/weld.h"
 
 // importRig's steps, in order: read the scene, pick the skinned meshes, place them in the model
 // frame, collect the joints (bind matrices, nodes, hierarchy), collect the meshes (vertices,
@@ -334,7 +334,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
 
   size_t matched = 0;
   rig.clips = convertClips(scene, rig, path, report, matched);
-  rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal());
+  weldAndBuildMesh(rig, report.warnings);
   validateRig(rig, path);
   return rig;
 }
