@@ -36,10 +36,12 @@ add_library(isoskin_core
   fields/poisson_subset.cpp
   fields/rest_fit.cpp
   implicit/correction_report.cpp
+  implicit/displacement_smoothing.cpp
   implicit/field_composition.cpp
   implicit/global_field.cpp
   implicit/implicit_deformer.cpp
   implicit/mean_value_weights.cpp
+  implicit/skin_binding.cpp
   quality/quality_metrics.cpp
   quality/triangle_bvh.cpp
   io/atomic_file.cpp

@@ -77,7 +77,15 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "penetration_degrees", p.correction.penetrationDegrees,
     Range<double>{1.0, 180.0});
   v("correction", "contact_gap", p.correction.contactGap, Range<double>{0.0, 0.5});
-  v("correction", "iso_band", p.correction.isoBand, Range<double>{0.0, 0.5});
+  v("correction", "influence_weight", p.correction.influenceWeight, Range<double>{0.0, 1.0});
+  v("correction", "obstacle_tolerance", p.correction.obstacleTolerance, Range<double>{0.0, 1.0});
+  v("correction", "confidence_iso_full", p.correction.confidenceIsoFull, Range<double>{0.0, 0.5});
+  v("correction", "confidence_iso_zero", p.correction.confidenceIsoZero, Range<double>{0.0, 0.5});
+  v("correction", "confidence_normal_full_degrees", p.correction.confidenceNormalFullDegrees,
+    Range<double>{0.0, 180.0});
+  v("correction", "confidence_normal_zero_degrees", p.correction.confidenceNormalZeroDegrees,
+    Range<double>{0.0, 180.0});
+  v("correction", "confidence_rings", p.correction.confidenceRings, Range<int>{0, 100});
   v("correction", "flat_gradient", p.correction.flatGradient, Range<double>{0.0, 1.0});
   v("correction", "steps_per_round", p.correction.stepsPerRound, Range<int>{1, 1000});
   v("correction", "rounds", p.correction.rounds, Range<int>{1, 100});
@@ -86,6 +94,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "relaxation", p.correction.relaxation);
   v("correction", "smoothing_iterations", p.correction.smoothingIterations, Range<int>{0, 100});
   v("correction", "smoothing_rings", p.correction.smoothingRings, Range<int>{0, 20});
+  v("correction", "displacement_smoothing", p.correction.displacementSmoothing, Range<int>{0, 100});
 }
 
 std::string keyName(const char* section, const char* key) {
@@ -219,13 +228,26 @@ const char* baseMethodName(BaseMethod method) {
   return choiceName(method);
 }
 
+// Throws unless lo < hi (or lo <= hi when `equalAllowed`), naming both keys.
+void requireOrder(double lo, double hi, const char* loKey, const char* hiKey, bool equalAllowed,
+                  const std::string& source) {
+  if (lo < hi || (equalAllowed && lo == hi)) return;
+  throw InputError(source, std::string(loKey) + " = " + std::to_string(lo) + " must " +
+                               (equalAllowed ? "not exceed " : "be less than ") + hiKey + " = " +
+                               std::to_string(hi));
+}
+
 void validateParams(const ImplicitSkinningParams& params, const std::string& source) {
   visitParams(params, Validator{source});
-  if (params.composition.blendDegrees > params.composition.unionDegrees)
-    throw InputError(
-        source, "composition.blend_degrees = " + std::to_string(params.composition.blendDegrees) +
-                    " must not exceed composition.union_degrees = " +
-                    std::to_string(params.composition.unionDegrees));
+  const CompositionParams& k = params.composition;
+  const CorrectionParams& c = params.correction;
+  requireOrder(k.blendDegrees, k.unionDegrees, "composition.blend_degrees",
+               "composition.union_degrees", true, source);
+  requireOrder(c.confidenceIsoFull, c.confidenceIsoZero, "correction.confidence_iso_full",
+               "correction.confidence_iso_zero", false, source);
+  requireOrder(c.confidenceNormalFullDegrees, c.confidenceNormalZeroDegrees,
+               "correction.confidence_normal_full_degrees",
+               "correction.confidence_normal_zero_degrees", false, source);
 }
 
 std::string paramsToJson(const ImplicitSkinningParams& params, int indent) {

@@ -50,11 +50,14 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
     iterations += c.iterations;
     s.maxIterations = std::max(s.maxIterations, int(c.iterations));
     ++s.stops[static_cast<size_t>(c.stop)];
+    s.meanConfidence += c.confidence;
+    s.partlyTrusted += c.confidence < 1.0f ? 1 : 0;
   }
   const double n = double(corrections.size());
   s.meanMagnitude /= n;
   s.meanResidual /= n;
   s.meanIterations = iterations / n;
+  s.meanConfidence /= n;
   std::sort(magnitudes.begin(), magnitudes.end());
   s.medianMagnitude = magnitudes[magnitudes.size() / 2];
   s.p95Magnitude = magnitudes[std::min(magnitudes.size() - 1, size_t(0.95 * n))];
@@ -82,6 +85,9 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
   std::snprintf(line, sizeof line,
                 "final |f - iso|: max %.4g, mean %.4g; iterations: mean %.1f, max %d\n",
                 s.maxResidual, s.meanResidual, s.meanIterations, s.maxIterations);
+  out += line;
+  std::snprintf(line, sizeof line, "confidence: mean %.3f, below 1 at %zu vertices\n",
+                s.meanConfidence, s.partlyTrusted);
   out += line;
   if (top == 0) return out;
   std::vector<size_t> order(frame.corrections.size());
@@ -111,17 +117,18 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   AtomicFile file(path);
   std::ofstream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
-         "magnitude,relative,iterations,stop,residual\n";
+         "magnitude,relative,iterations,stop,residual,confidence\n";
   char row[512];
   for (size_t v = 0; v < frame.corrections.size(); ++v) {
     const Correction& c = frame.corrections[v];
     const glm::vec3 b = frame.base[v], f = b + c.displacement;
     std::snprintf(
         row, sizeof row,
-        "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%.9g\n", v,
-        rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z, f.x, f.y, f.z,
-        c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude, c.magnitude / diagonal,
-        int(c.iterations), stopReasonName(c.stop), c.residual);
+        "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%.9g,%.9g\n",
+        v, rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z, f.x, f.y,
+        f.z, c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude,
+        c.magnitude / diagonal, int(c.iterations), stopReasonName(c.stop), c.residual,
+        c.confidence);
     out << row;
   }
   file.commit();
@@ -141,7 +148,9 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                   {"max_residual", s.maxResidual},
                   {"mean_residual", s.meanResidual},
                   {"mean_iterations", s.meanIterations},
-                  {"max_iterations", s.maxIterations}};
+                  {"max_iterations", s.maxIterations},
+                  {"mean_confidence", s.meanConfidence},
+                  {"partly_trusted", s.partlyTrusted}};
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r < kStopReasonCount; ++r)
     stops[stopReasonName(StopReason(r))] = s.stops[size_t(r)];
@@ -161,7 +170,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                     {"magnitude", c.magnitude},
                     {"iterations", c.iterations},
                     {"stop", stopReasonName(c.stop)},
-                    {"residual", c.residual}});
+                    {"residual", c.residual},
+                    {"confidence", c.confidence}});
   }
   j["vertices"] = std::move(rows);
   return j;

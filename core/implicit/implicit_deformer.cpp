@@ -10,7 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "isoskin/base/error.h"
-#include "isoskin/fields/bones.h"
+#include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -85,45 +85,29 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   }
   threads_ = std::make_unique<Threads>(*field_);
 
-  const size_t n = rig.welding.weldedCount;
   const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
   representative_ = mesh->representative;
-  const std::vector<glm::vec3>& restF = mesh->positions;
-  const std::vector<glm::dvec3> rest(restF.begin(), restF.end());
-  iso_ = restIsoValues(*field_, rest);
+  neighbours_ = mesh->neighbours;
+  binding_ = bindSkin(rig, *mesh, *field_, params_.correction);
 
-  // Step lengths scale with the radius of the vertex's dominant bone (or the largest radius
-  // when no ancestor of its dominant joint has a field).
-  double largest = 0.0;
-  for (const BoneField& b : fields_->bones)
-    largest = std::max(largest, b.info().radius);
-  if (!(largest > 0.0)) largest = 0.01 * rig.boundingDiagonal();
-  const std::vector<int> dominant = dominantJoints(rig);
-  radius_.assign(n, largest);
-  for (size_t w = 0; w < n; ++w) {
-    const int bone = dominant[w] < 0 ? -1 : field_->boneOfJoint(dominant[w]);
-    if (bone >= 0) radius_[w] = fields_->bones[static_cast<size_t>(bone)].info().radius;
-  }
-
-  // Rest tangent planes: the field's gradient where it is not flat (the plane the relaxation
-  // will use when posed), the mesh normal elsewhere.
-  const std::vector<glm::vec3>& meshNormals = mesh->normals;
+  // Rest tangent planes: the own fields' gradient where it is not flat (the plane the
+  // relaxation will use when posed), the mesh normal elsewhere.
+  const size_t n = representative_.size();
+  const std::vector<glm::dvec3> rest(mesh->positions.begin(), mesh->positions.end());
   std::vector<glm::dvec3> normals(n);
   GlobalField::Evaluator eval(*field_);
   for (size_t w = 0; w < n; ++w) {
-    const GlobalSample s = eval.evaluate(rest[w]);
+    const GlobalSample s =
+        binding_.bones[w].empty() ? GlobalSample{} : eval.evaluate(rest[w], binding_.bones[w]);
     const double g = glm::length(s.gradient);
-    if (g > params_.correction.flatGradient / radius_[w]) {
+    if (g > params_.correction.flatGradient / binding_.radius[w]) {
       normals[w] = -s.gradient / g;  // outward
     } else {
-      const glm::dvec3 m(meshNormals[w]);
+      const glm::dvec3 m(mesh->normals[w]);
       normals[w] = glm::length(m) > 0.0 ? glm::normalize(m) : glm::dvec3(0, 0, 1);
     }
   }
   rings_ = meanValueWeights(*mesh, rest, normals);
-  home_.resize(n);
-  for (size_t w = 0; w < n; ++w)
-    home_[w] = eval.evaluate(rest[w]).bone;
 }
 
 ImplicitDeformer::~ImplicitDeformer() = default;
@@ -131,7 +115,7 @@ ImplicitDeformer::~ImplicitDeformer() = default;
 std::vector<double> ImplicitDeformer::restIso() const {
   std::vector<double> out(rig_.vertexCount());
   for (size_t v = 0; v < out.size(); ++v)
-    out[v] = iso_[rig_.welding.toWelded[v]];
+    out[v] = binding_.iso[rig_.welding.toWelded[v]];
   return out;
 }
 
@@ -147,13 +131,15 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
   forEachWelded(state.size(), threads_->local, [&](size_t w, Threads::Local& local) {
     State& s = state[w];
     if (!s.active) return;
-    const double iso = iso_[w];
-    const double maxStep = c.stepClamp * radius_[w];
-    const double flat = c.flatGradient / radius_[w];
-    const double gap = c.contactGap * radius_[w];
+    const double iso = binding_.iso[w];
+    const double radius = binding_.radius[w];
+    const double maxStep = c.stepClamp * radius;
+    const double flat = c.flatGradient / radius;
+    const double gap = c.contactGap * radius;
+    const std::vector<uint16_t>& ownBones = binding_.bones[w];
     glm::dvec3 p = positions_[w];
     field_->candidates(p, (c.stepsPerRound + 1) * maxStep, local.candidates);
-    auto eval = [&](const glm::dvec3& x) { return local.eval.evaluate(x, local.candidates); };
+    auto eval = [&](const glm::dvec3& x) { return local.eval.evaluate(x, ownBones); };
     GlobalSample at = eval(p);
     glm::dvec3 prevP = p;      // the position of the previous step
     GlobalSample atPrev = at;  // and the field there
@@ -161,14 +147,31 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
       return glm::dot(grad, s.prevGrad) <
              cosContact * std::sqrt(glm::dot(grad, grad) * glm::dot(s.prevGrad, s.prevGrad));
     };
-    // Interpenetration: another bone's field exceeds the vertex's own one where their gradients
-    // oppose (a crease, or two bones that are not neighbours). The vertex belongs on the contact
-    // surface f_own = f_other, on its own side: Newton steps on f_other - f_own to zero, then
-    // the gap. Returns false (and leaves p) when this is not a contact.
-    const int home = home_[w];
-    auto inContact = [&](glm::dvec3& x, GlobalSample& atX) {
-      if (home < 0 || atX.bone < 0 || atX.bone == home) return false;
-      const size_t other = static_cast<size_t>(atX.bone);
+    // Interpenetration: another bone's field exceeds the field of the vertex's home bone where
+    // their gradients oppose (a crease between own bones, or an obstacle: a bone outside the
+    // own ones whose field reaches farther into the vertex than at rest). The vertex belongs on
+    // the contact surface f_home = f_other, on its own side: Newton steps on f_other - f_home
+    // to zero, then the gap. Returns false (and leaves x) when this is not a contact; with
+    // `obstaclesOnly`, only obstacles count.
+    const int home = binding_.home[w];
+    const double obstacleLimit = binding_.excess[w] + c.obstacleTolerance;
+    auto inContact = [&](glm::dvec3& x, GlobalSample& atX, bool obstaclesOnly) {
+      int otherBone = -1;
+      double obstacle = 0.0;
+      for (const uint16_t b : local.candidates) {
+        if (ownsBone(binding_, w, b)) continue;
+        const double v = local.eval.boneField(b, x).value;
+        if (v > obstacle) {
+          obstacle = v;
+          otherBone = b;
+        }
+      }
+      if (otherBone < 0 || !(obstacle > atX.value + obstacleLimit)) {
+        if (obstaclesOnly) return false;
+        otherBone = atX.bone;
+      }
+      if (home < 0 || otherBone < 0 || otherBone == home) return false;
+      const size_t other = static_cast<size_t>(otherBone);
       FieldSample own = local.eval.boneField(static_cast<size_t>(home), x);
       FieldSample oth = local.eval.boneField(other, x);
       if (!(oth.value > own.value) || !(glm::length(own.gradient) > flat) ||
@@ -197,6 +200,13 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
     bool stopped = false;
     for (int step = 0; step < c.stepsPerRound; ++step) {
       const double r = iso - at.value;
+      // A vertex on its iso value can still be inside an obstacle (its own fields do not see
+      // it), so obstacles are checked before convergence.
+      if (step == 0 && inContact(p, at, true)) {
+        s.stop = StopReason::Contact;
+        stopped = true;
+        break;
+      }
       if (std::abs(r) < c.epsilon) {
         s.stop = StopReason::Converged;
         stopped = true;
@@ -208,7 +218,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
         stopped = true;
         break;
       }
-      if (inContact(p, at)) {
+      if (inContact(p, at, false)) {
         s.stop = StopReason::Contact;
         stopped = true;
         break;
@@ -235,7 +245,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
         // bone has just come out of it, one that started outside must not go in.
         // Either way it keeps a small gap to the contact surface, so the two sides of a
         // crease do not touch.
-        const bool before = atA.bone == home_[w] || atB.bone != home_[w];
+        const bool before = atA.bone == home || atB.bone != home;
         const double moved = glm::length(p - prevP);  // 0 when the turn is at a round's start
         const glm::dvec3 along = moved > 0.0 ? (p - prevP) / moved : glm::dvec3(0.0);
         p = before ? a - gap * along : b + gap * along;
@@ -318,8 +328,9 @@ void ImplicitDeformer::relax(std::vector<State>& state) {
     scratch_[w] = p;
     // Vertices on their iso value (mu < 4 epsilon there) stay, and so do the ones whose march
     // has ended for this frame (contact, flat gradient, iteration limit).
-    if ((sticky(s.stop) && !s.active) || !s.cached || std::abs(s.f - iso_[w]) < epsilon) return;
-    const double e = std::abs(s.f - iso_[w]) - 1.0;
+    const double iso = binding_.iso[w];
+    if ((sticky(s.stop) && !s.active) || !s.cached || std::abs(s.f - iso) < epsilon) return;
+    const double e = std::abs(s.f - iso) - 1.0;
     const double mu = std::clamp(1.0 - e * e * e * e, 0.0, 1.0);
     const double g = glm::length(s.grad);
     if (!(mu > 0.0) || !(g > 0.0) || rw.offsets[w] == rw.offsets[w + 1]) return;
@@ -406,24 +417,38 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     positions_[w] = glm::dvec3(base_[representative_[w]]);
 
   std::vector<State> state(n);
-  // A vertex whose rest iso value is near 0 or 1 lies where t_r saturates: the field is flat
-  // there and says nothing about where the skin belongs, so it keeps its base position.
-  for (size_t w = 0; w < n; ++w)
-    if (std::abs(iso_[w] - 0.5) > c.isoBand) {
+  // Skin without fields keeps its base position, and so does skin the fields do not explain.
+  for (size_t w = 0; w < n; ++w) {
+    if (binding_.bones[w].empty()) {
       state[w].active = false;
       state[w].stop = StopReason::FlatGradient;
+    } else if (binding_.confidence[w] == 0.0f) {
+      state[w].active = false;
+      state[w].stop = StopReason::LowConfidence;
     }
+  }
   for (int round = 0; round < c.rounds; ++round) {
     march(state, round);
     if (round + 1 < c.rounds && c.relaxation) relax(state);
   }
   smoothContacts(state);
+  std::vector<glm::dvec3> base(n);
+  std::vector<bool> held(n);
+  for (size_t w = 0; w < n; ++w) {
+    base[w] = glm::dvec3(base_[representative_[w]]);
+    held[w] = state[w].stop == StopReason::Contact;
+  }
+  const std::vector<glm::dvec3> marched = positions_;
+  smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
+                      positions_);
+  for (size_t w = 0; w < n; ++w)
+    if (positions_[w] != marched[w]) state[w].cached = false;
 
   // The final residuals, where the smoothing moved a vertex after its last evaluation.
   forEachWelded(n, threads_->local, [&](size_t w, Threads::Local& local) {
     State& s = state[w];
     if (s.cached) return;
-    s.f = local.eval.value(positions_[w]);
+    s.f = local.eval.value(positions_[w], binding_.bones[w]);
     s.cached = true;
   });
 
@@ -438,7 +463,8 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.magnitude = glm::length(r.displacement);
     r.iterations = s.iterations;
     r.stop = s.stop;
-    r.residual = static_cast<float>(std::abs(s.f - iso_[w]));
+    r.residual = static_cast<float>(std::abs(s.f - binding_.iso[w]));
+    r.confidence = binding_.confidence[w];
   }
 }
 

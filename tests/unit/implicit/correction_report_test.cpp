@@ -14,7 +14,8 @@ namespace isoskin {
 namespace {
 
 // The arm's vertices with synthetic corrections: vertex v moves by v * 1e-3 along +x, its stop
-// reason cycles through the five, iterations = v % 7, residual = v * 1e-4.
+// reason cycles through the six, iterations = v % 7, residual = v * 1e-4, confidence 1 on even
+// vertices and 0.5 on odd ones.
 CorrectionFrame syntheticFrame(const Rig& rig) {
   CorrectionFrame f;
   for (size_t v = 0; v < rig.vertexCount(); ++v) {
@@ -24,6 +25,7 @@ CorrectionFrame syntheticFrame(const Rig& rig) {
     c.iterations = static_cast<uint16_t>(v % 7);
     c.stop = static_cast<StopReason>(v % kStopReasonCount);
     c.residual = 1e-4f * float(v);
+    c.confidence = v % 2 == 0 ? 1.0f : 0.5f;
     f.corrections.push_back(c);
     f.base.push_back(rig.restPositions[v]);
     f.restIso.push_back(0.5);
@@ -44,13 +46,16 @@ TEST(CorrectionReport, SummaryCountsAndStatistics) {
   EXPECT_EQ(s.maxIterations, 6);
   size_t total = 0;
   for (int r = 0; r < kStopReasonCount; ++r) {
-    // 2594 = 5 * 518 + 4: the first four reasons get one more.
-    EXPECT_EQ(s.stops[size_t(r)], r < 4 ? 519u : 518u) << stopReasonName(StopReason(r));
+    // 2594 = 6 * 432 + 2: the first two reasons get one more.
+    EXPECT_EQ(s.stops[size_t(r)], r < 2 ? 433u : 432u) << stopReasonName(StopReason(r));
     total += s.stops[size_t(r)];
   }
   EXPECT_EQ(total, n);
+  EXPECT_NEAR(s.meanConfidence, 0.75, 1e-9);
+  EXPECT_EQ(s.partlyTrusted, n / 2);
   const std::string text = correctionSummaryText(rig, f, s, 3);
-  EXPECT_NE(text.find("contact 519"), std::string::npos) << text;
+  EXPECT_NE(text.find("contact 433"), std::string::npos) << text;
+  EXPECT_NE(text.find("below 1 at 1297 vertices"), std::string::npos) << text;
   EXPECT_NE(text.find("2593 "), std::string::npos) << text;  // the most corrected vertex first
 }
 
@@ -72,15 +77,19 @@ TEST(CorrectionReport, CsvAndJsonHoldOneRowPerVertex) {
   std::filesystem::remove(path);
   EXPECT_EQ(rows, rig.vertexCount());
   EXPECT_EQ(header.rfind("vertex,welded,bone,rest_iso,", 0), 0u);
-  // Vertex 2593 is the wrist-end centre (elbow's), moved 2.593 along x, stop 2593 % 5 = 3.
+  // Vertex 2593 is the wrist-end centre (elbow's), moved 2.593 along x, stop 2593 % 6 = 1,
+  // confidence 0.5 (odd).
   EXPECT_EQ(last.rfind("2593,", 0), 0u) << last;
   EXPECT_NE(last.find(",elbow,"), std::string::npos) << last;
-  EXPECT_NE(last.find(",worse_step,"), std::string::npos) << last;
+  EXPECT_NE(last.find(",contact,"), std::string::npos) << last;
+  EXPECT_EQ(last.substr(last.rfind(',')), ",0.5") << last;
 
   const nlohmann::json j = correctionsJson(rig, f, s, {{"model", "arm"}});
   EXPECT_EQ(j["model"], "arm");
   EXPECT_EQ(j["vertices"].size(), rig.vertexCount());
-  EXPECT_EQ(j["stops"]["flat_gradient"], 518u);
+  EXPECT_EQ(j["stops"]["flat_gradient"], 432u);
+  EXPECT_EQ(j["stops"]["low_confidence"], 432u);
+  EXPECT_EQ(j["vertices"][11]["confidence"], 0.5);
   EXPECT_NEAR(j["vertices"][10]["final"][0].get<double>(), rig.restPositions[10].x + 0.01, 1e-6);
 }
 

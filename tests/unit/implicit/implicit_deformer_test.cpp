@@ -56,18 +56,19 @@ TEST(ImplicitDeformer, BindPoseIsAFixedPoint) {
     worst = std::max(worst, double(glm::length(out[v] - rig.restPositions[v])));
   EXPECT_LT(worst, 1e-5 * 10.0);  // 1e-5 of the arm's length
   ASSERT_EQ(d.lastCorrections().size(), rig.vertexCount());
-  // Vertices outside the iso band (the flat ends of the cylinder) are not marched at all.
+  // Every vertex is on its iso value already (one evaluation, no step), or is not marched at all
+  // because the fields do not explain it (the flat end caps of the cylinder).
   const std::vector<double> iso = d.restIso();
-  const double band = ImplicitSkinningParams{}.correction.isoBand;
-  size_t outside = 0;
+  size_t untrusted = 0;
   for (size_t v = 0; v < out.size(); ++v) {
     const Correction& c = d.lastCorrections()[v];
-    const bool inBand = std::abs(iso[v] - 0.5) <= band;
-    outside += inBand ? 0 : 1;
-    EXPECT_EQ(c.stop, inBand ? StopReason::Converged : StopReason::FlatGradient) << v;
+    untrusted += c.confidence == 0.0f ? 1 : 0;
+    EXPECT_EQ(c.stop, c.confidence == 0.0f ? StopReason::LowConfidence : StopReason::Converged)
+        << v;
     EXPECT_EQ(c.iterations, 0);
+    EXPECT_EQ(c.magnitude, 0.0f) << v;
   }
-  EXPECT_LT(outside, rig.vertexCount() / 10);
+  EXPECT_LT(untrusted, rig.vertexCount() / 10);
   // Rest iso values: near 1/2 on the skin of the forearm and upper arm, away from the ends.
   ASSERT_EQ(iso.size(), rig.vertexCount());
   const size_t ringSix = 16 * 32;  // z = 2
@@ -76,7 +77,11 @@ TEST(ImplicitDeformer, BindPoseIsAFixedPoint) {
 
 TEST(ImplicitDeformer, StepSignPullsBackToTheSurface) {
   const Rig& rig = arm().rig;
-  ImplicitDeformer d(rig, arm().fields, ImplicitSkinningParams{});
+  // The march alone: the displacement smoothing would spread the one pushed vertex's return
+  // over its (unmoved) one-ring.
+  ImplicitSkinningParams params;
+  params.correction.displacementSmoothing = 0;
+  ImplicitDeformer d(rig, arm().fields, params);
   const std::vector<glm::mat4> identity(rig.joints.size(), glm::mat4(1.0f));
   const size_t v = 16 * 32 + 5;  // z = 2, on the upper arm
   const glm::vec3 rest = rig.restPositions[v];

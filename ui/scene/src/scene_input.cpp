@@ -54,6 +54,8 @@ glm::vec3 stopReasonColour(StopReason reason) {
       return {0.60f, 0.30f, 0.80f};
     case StopReason::FlatGradient:
       return {0.20f, 0.40f, 0.95f};
+    case StopReason::LowConfidence:
+      return {0.55f, 0.55f, 0.55f};
   }
   return {1.0f, 1.0f, 1.0f};
 }

@@ -101,11 +101,24 @@ struct CorrectionParams {
   /// A vertex stopped by contact keeps this gap (relative to r) to the contact surface, on its
   /// own side, so the two sides of a crease do not touch.
   double contactGap = 0.01;
-  /// Only vertices whose rest iso value is within this of 1/2 are marched (0.1: the fields put
-  /// them within about r / 10 of a bone's surface). Farther in or out the fields describe them
-  /// poorly and t_r flattens (t_r' -> 0), so they keep their base position (stop reason
-  /// flat_gradient). On mannequiny, 0.25 kept 96.8% of the volume over its run, 0.1 98.1%.
-  double isoBand = 0.1;
+  /// A vertex's own bones (implicit/skin_binding.h) are the bones of its influences of at
+  /// least this weight and their parent and child bones; every other bone only acts on it
+  /// through contact.
+  double influenceWeight = 0.05;
+  /// Contact with a bone outside the own ones starts once its field exceeds the own field by
+  /// this much (field units) more than it did at rest.
+  double obstacleTolerance = 0.05;
+  /// Confidence in the fields at a vertex (skin_binding.h): full while its rest iso value is
+  /// within confidence_iso_full of 1/2, none beyond confidence_iso_zero (t_r is flat there and
+  /// the field says little about the skin), smooth in between; times full while the field's
+  /// outward gradient is within confidence_normal_full_degrees of the mesh normal, none beyond
+  /// confidence_normal_zero_degrees. Diffused over confidence_rings one-rings, so there is no
+  /// seam between corrected and uncorrected skin. Each vertex's correction is scaled by it.
+  double confidenceIsoFull = 0.05;
+  double confidenceIsoZero = 0.15;
+  double confidenceNormalFullDegrees = 30.0;
+  double confidenceNormalZeroDegrees = 60.0;
+  int confidenceRings = 3;
   /// Flat: |grad f| below this times 1/r (field units per model unit, r of the dominant bone).
   double flatGradient = 1e-3;
   /// March steps per round, rounds, and the total limit per vertex and frame.
@@ -120,6 +133,10 @@ struct CorrectionParams {
   /// rings around them its weights diffuse.
   int smoothingIterations = 3;
   int smoothingRings = 2;
+  /// Rounds of averaging each corrected vertex's displacement from the base skinning with its
+  /// one-ring at the end of the frame (contact vertices and uncorrected ones are held), so one
+  /// vertex cannot spike or fold away from its neighbours.
+  int displacementSmoothing = 2;
 };
 
 struct ImplicitSkinningParams {

@@ -16,10 +16,11 @@ enum class StopReason : uint8_t {
   MaxIterations,  ///< the iteration limit was reached
   WorseStep,      ///< a step increased |f - iso|; the vertex stays where it was before it
   FlatGradient,   ///< |grad f| below the threshold (outside every field or on a plateau)
+  LowConfidence,  ///< the fields do not explain the skin here at rest: base position kept
 };
-constexpr int kStopReasonCount = 5;
+constexpr int kStopReasonCount = 6;
 
-/// "converged", "contact", "max_iterations", "worse_step", "flat_gradient".
+/// "converged", "contact", "max_iterations", "worse_step", "flat_gradient", "low_confidence".
 inline const char* stopReasonName(StopReason reason) {
   switch (reason) {
     case StopReason::Converged:
@@ -32,6 +33,8 @@ inline const char* stopReasonName(StopReason reason) {
       return "worse_step";
     case StopReason::FlatGradient:
       return "flat_gradient";
+    case StopReason::LowConfidence:
+      return "low_confidence";
   }
   return "unknown";
 }
@@ -43,6 +46,9 @@ struct Correction {
   uint16_t iterations = 0;       ///< march steps taken over all rounds
   StopReason stop = StopReason::Converged;
   float residual = 0.0f;  ///< |f(final) - iso| (dimensionless field units)
+  /// How far the fields are trusted at the vertex (skin_binding.h): the share of the
+  /// correction kept, in [0, 1].
+  float confidence = 1.0f;
 };
 
 }  // namespace isoskin

@@ -34,6 +34,8 @@ struct CorrectionSummary {
   double meanIterations = 0.0;
   int maxIterations = 0;
   std::array<size_t, kStopReasonCount> stops{};  ///< vertices per StopReason
+  double meanConfidence = 0.0;                   ///< mean Correction::confidence
+  size_t partlyTrusted = 0;                      ///< vertices with confidence below 1
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.
@@ -45,7 +47,8 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
                                   const CorrectionSummary& summary, size_t top);
 
 /// The table, one row per file vertex: vertex, welded, bone (dominant joint), rest_iso,
-/// base_x/y/z, final_x/y/z, dx/dy/dz, magnitude, relative, iterations, stop, residual. Written
+/// base_x/y/z, final_x/y/z, dx/dy/dz, magnitude, relative, iterations, stop, residual,
+/// confidence. Written
 /// through a temporary file; throws InputError naming the file when it cannot be written.
 void writeCorrectionsCsv(const std::string& path, const Rig& rig, const CorrectionFrame& frame);
 

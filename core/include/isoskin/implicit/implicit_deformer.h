@@ -1,12 +1,19 @@
 #pragma once
 // The implicit-skinning deformer (Vaillant et al. 2013, Sec. 4.3-4.4; DESIGN.md "Correction (per
-// frame)"): base skinning (DQS by default, or LBS), then every vertex is pulled back to its rest
-// iso value of the posed global field (global_field.h), stopping at contacts, with tangential
-// relaxation between the rounds of the march and a final smoothing of the contact regions.
+// frame)", "Do no harm"): base skinning (DQS by default, or LBS), then every vertex is pulled
+// back to its rest iso value of its own bones' posed fields (skin_binding.h: the bones that move
+// it and their neighbours; the composition of global_field.h over them), stopping at contacts
+// with those and with every other bone's field, with tangential relaxation between the rounds
+// of the march, a smoothing of the contact regions, and at the end the displacement from the
+// base scaled by the vertex's confidence and smoothed (displacement_smoothing.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
 // parameters are relative to the radius r of the vertex's dominant bone's field.
+//
+// Skin without any own field, or with confidence 0, keeps its base position (stop reasons
+// flat_gradient and low_confidence). A component bound to one bone has that bone alone, so it
+// moves rigidly until another bone's field presses into it.
 //
 // Per frame, per welded vertex, in rounds (correction.rounds, each up to steps_per_round steps):
 //  - march p += sigma (iso - f) grad f / |grad f|^2, the step clamped to step_clamp r; a step
@@ -15,15 +22,20 @@
 //    iteration limit, and contact:
 //    - the gradient turned past contact_degrees since the previous step (the vertex met another
 //      bone's surface): bisection finds the turn, and the vertex stays on its own side of it;
-//    - interpenetration: another bone's field exceeds the field of the vertex's own bone (the one
-//      that dominated it at rest) where their gradients differ by more than
-//      penetration_degrees: Newton steps on f_other - f_own put it on the contact surface;
+//    - interpenetration: another bone's field exceeds the field of the vertex's home bone (the
+//      own bone that dominated it at rest) where their gradients differ by more than
+//      penetration_degrees: Newton steps on f_other - f_home put it on the contact surface. The
+//      other bone is an obstacle (not an own bone) once its field exceeds the own fields by
+//      obstacle_tolerance more than at rest, checked first, also for a vertex on its iso value;
+//      else the own bone whose field wins;
 //    a contact vertex keeps contact_gap r to that surface, on its own side;
 //  - between rounds, tangential relaxation toward the mean-value centroid of the one-ring
 //    (weights at rest, mean_value_weights.h), strength mu = 1 - (|f - iso| - 1)^4, for vertices
 //    not on their iso value and not stopped for good; they march again in the next round;
-//  - at the end, smoothing_iterations of uniform Laplacian smoothing weighted 1 on contact
-//    vertices and halved each ring for smoothing_rings rings.
+//  - then smoothing_iterations of uniform Laplacian smoothing weighted 1 on contact vertices and
+//    halved each ring for smoothing_rings rings, and the vertices around them march back;
+//  - at the end, the displacement from the base times the confidence, smoothed over
+//    displacement_smoothing rounds with contact and untouched vertices held.
 //
 // All the work is on welded vertices (Rig::welding), so seam duplicates get the same position
 // and the relaxation sees the real one-rings. Parallel (TBB) and deterministic: every pass
@@ -48,6 +60,7 @@
 #include "isoskin/implicit/correction.h"
 #include "isoskin/implicit/global_field.h"
 #include "isoskin/implicit/mean_value_weights.h"
+#include "isoskin/implicit/skin_binding.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
 
@@ -78,7 +91,9 @@ class ImplicitDeformer : public Deformer {
   /// Per file vertex: its rest iso value (the global field at its rest position).
   std::vector<double> restIso() const;
   /// Per welded vertex: the rest iso value.
-  const std::vector<double>& weldedRestIso() const { return iso_; }
+  const std::vector<double>& weldedRestIso() const { return binding_.iso; }
+  /// Per welded vertex: its own bones, rest iso value, rest excess and confidence.
+  const SkinBinding& binding() const { return binding_; }
 
   const ImplicitSkinningParams& params() const { return params_; }
   const BakedFields& fields() const { return *fields_; }
@@ -100,9 +115,8 @@ class ImplicitDeformer : public Deformer {
   std::unique_ptr<GlobalField> field_;
   std::unique_ptr<Threads> threads_;
   std::vector<uint32_t> representative_;         // per welded vertex: its first file vertex
-  std::vector<double> iso_;                      // per welded vertex
-  std::vector<double> radius_;                   // per welded vertex: its dominant bone's r
-  std::vector<int> home_;                        // per welded vertex: the bone of its field at rest
+  SkinBinding binding_;                          // per welded vertex: own bones, iso, confidence
+  VertexRows neighbours_;                        // welded one-rings (RestMesh::neighbours)
   OneRingWeights rings_;                         // welded one-rings, mean-value weights at rest
   std::vector<glm::vec3> base_;                  // per file vertex, last frame
   std::vector<Correction> corrections_;          // per file vertex, last frame

@@ -1,0 +1,134 @@
+#include "isoskin/implicit/skin_binding.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "isoskin/fields/bones.h"
+
+namespace isoskin {
+namespace {
+
+double smoothstep(double lo, double hi, double x) {
+  const double t = std::clamp((x - lo) / (hi - lo), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// Per welded vertex: the bones of its influences of at least `minWeight` (joints without a
+// field give their nearest ancestor's bone), sorted, and the bone of a component bound to one
+// joint (-1 elsewhere).
+void influenceBones(const Rig& rig, const RestMesh& mesh, const GlobalField& field,
+                    double minWeight, std::vector<std::vector<uint16_t>>& bones,
+                    std::vector<int>& rigidBone) {
+  const size_t n = mesh.representative.size();
+  bones.assign(n, {});
+  std::vector<int> single(n, -1);  // the bone carrying >= 0.999 of the vertex, or -1
+  for (size_t w = 0; w < n; ++w) {
+    const uint32_t v = mesh.representative[w];
+    for (uint32_t k = rig.weights.offsets[v]; k < rig.weights.offsets[v + 1]; ++k) {
+      const int bone = field.boneOfJoint(static_cast<int>(rig.weights.joints[k]));
+      if (bone < 0) continue;
+      if (rig.weights.weights[k] >= minWeight) bones[w].push_back(static_cast<uint16_t>(bone));
+      if (rig.weights.weights[k] >= 0.999f) single[w] = bone;
+    }
+    std::sort(bones[w].begin(), bones[w].end());
+    bones[w].erase(std::unique(bones[w].begin(), bones[w].end()), bones[w].end());
+  }
+  // A component is rigid when all its vertices are carried by the same bone.
+  const size_t components = mesh.componentClosed.size();
+  std::vector<int> componentBone(components, -2);  // -2: no vertex seen yet
+  std::vector<uint32_t> componentOf(n, UINT32_MAX);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      componentOf[mesh.triangles[t][k]] = mesh.triangleComponent[t];
+  for (size_t w = 0; w < n; ++w) {
+    if (componentOf[w] == UINT32_MAX) continue;
+    int& c = componentBone[componentOf[w]];
+    c = c == -2 ? single[w] : (c == single[w] ? c : -1);
+  }
+  rigidBone.assign(n, -1);
+  for (size_t w = 0; w < n; ++w)
+    if (componentOf[w] != UINT32_MAX && componentBone[componentOf[w]] >= 0)
+      rigidBone[w] = componentBone[componentOf[w]];
+}
+
+}  // namespace
+
+SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& field,
+                     const CorrectionParams& params) {
+  const size_t n = mesh.representative.size();
+  SkinBinding b;
+  std::vector<int> rigidBone;
+  influenceBones(rig, mesh, field, params.influenceWeight, b.bones, rigidBone);
+  // Own bones: the influences and their parent and child bones; a rigid component its bone.
+  for (size_t w = 0; w < n; ++w) {
+    std::vector<uint16_t>& own = b.bones[w];
+    if (rigidBone[w] >= 0) {
+      own.assign(1, static_cast<uint16_t>(rigidBone[w]));
+      continue;
+    }
+    const std::vector<uint16_t> influences = own;
+    for (size_t bone = 0; bone < field.boneCount(); ++bone)
+      for (const uint16_t i : influences)
+        if (field.parentBone(bone) == i || field.parentBone(i) == static_cast<int>(bone))
+          own.push_back(static_cast<uint16_t>(bone));
+    std::sort(own.begin(), own.end());
+    own.erase(std::unique(own.begin(), own.end()), own.end());
+  }
+
+  GlobalField rest = field;
+  rest.setPose({});
+  GlobalField::Evaluator eval(rest);
+  b.iso.resize(n);
+  b.excess.resize(n);
+  b.home.resize(n);
+  b.confidence.resize(n);
+  double largest = 0.0;
+  for (size_t bone = 0; bone < field.boneCount(); ++bone)
+    largest = std::max(largest, field.fields().bones[bone].info().radius);
+  if (!(largest > 0.0)) largest = 0.01 * rig.boundingDiagonal();
+  const std::vector<int> dominant = dominantJoints(rig);
+  b.radius.assign(n, largest);
+  const double cosFull = std::cos(params.confidenceNormalFullDegrees * M_PI / 180.0);
+  const double cosZero = std::cos(params.confidenceNormalZeroDegrees * M_PI / 180.0);
+  std::vector<uint16_t> candidates;
+  for (size_t w = 0; w < n; ++w) {
+    const int bone = dominant[w] < 0 ? -1 : field.boneOfJoint(dominant[w]);
+    if (bone >= 0) b.radius[w] = field.fields().bones[static_cast<size_t>(bone)].info().radius;
+    const glm::dvec3 p(mesh.positions[w]);
+    const GlobalSample own = b.bones[w].empty() ? GlobalSample{} : eval.evaluate(p, b.bones[w]);
+    b.iso[w] = own.value;
+    b.home[w] = own.bone;
+    rest.candidates(p, 0.0, candidates);
+    double obstacle = 0.0;
+    for (const uint16_t o : candidates)
+      if (!ownsBone(b, w, o)) obstacle = std::max(obstacle, eval.boneField(o, p).value);
+    b.excess[w] = std::max(0.0, obstacle - own.value);
+    // Confidence: the iso value near 1/2, the outward gradient along the mesh normal.
+    const double g = glm::length(own.gradient), m = glm::length(mesh.normals[w]);
+    const double cosAngle =
+        g > 0.0 && m > 0.0 ? glm::dot(-own.gradient / g, glm::dvec3(mesh.normals[w]) / m) : -1.0;
+    b.confidence[w] =
+        static_cast<float>((1.0 - smoothstep(params.confidenceIsoFull, params.confidenceIsoZero,
+                                             std::abs(own.value - 0.5))) *
+                           smoothstep(cosZero, cosFull, cosAngle));
+  }
+  // Diffuse: each round moves a vertex halfway between its ring average and the smaller of
+  // that average and itself, so an untrusted vertex lowers its neighbours more than a trusted
+  // one raises them.
+  std::vector<float> next(n);
+  for (int round = 0; round < params.confidenceRings; ++round) {
+    for (size_t w = 0; w < n; ++w) {
+      double sum = b.confidence[w];
+      const uint32_t lo = mesh.neighbours.offsets[w], hi = mesh.neighbours.offsets[w + 1];
+      for (uint32_t k = lo; k < hi; ++k)
+        sum += b.confidence[mesh.neighbours.ids[k]];
+      const double mean = sum / static_cast<double>(hi - lo + 1);
+      next[w] = static_cast<float>(0.5 * (std::min<double>(b.confidence[w], mean) + mean));
+    }
+    b.confidence.swap(next);
+  }
+  return b;
+}
+
+}  // namespace isoskin

@@ -1,0 +1,66 @@
+#pragma once
+// What each welded vertex of a rig is bound to at rest (DESIGN.md "Correction", "Do no harm"):
+// which bones' fields describe its skin, the iso value it keeps, how far other bones' fields
+// already reach into it, and how far its fields can be trusted there.
+//
+// Own bones. A vertex's skin is shaped by the bones that move it: the bones of its influences
+// (weight >= correction.influence_weight) and their parent and child bones, since the skin
+// between a bone and its neighbour is their composition (a crease or a blend). A welded
+// component bound to one bone (every weight >= 0.999 on the same joint: a robot's plate, an
+// eye) keeps only that bone, so it moves rigidly unless something presses on it. Every other
+// bone is an obstacle for the vertex: it only acts through contact.
+//
+// Rest iso value: the composition of the own bones at the rest position (global_field.h), so a
+// bone that merely overlaps the vertex at rest does not decide where its skin belongs.
+//
+// Rest excess: how far the obstacles' largest field exceeds that iso value at rest (0 for most
+// vertices). Contact is judged against it, so the bind pose is a fixed point even where fields
+// overlap at rest.
+//
+// Confidence in [0, 1]: how well the own fields explain the skin at rest, from the distance of
+// the rest iso value to 1/2 (where t_r is steep and the iso-surface follows the skin) and from
+// the angle between the field's outward gradient and the mesh normal; then diffused over the
+// one-rings so corrected and uncorrected neighbours meet without a seam. The correction of a
+// vertex is scaled by it.
+//
+// Frames: rest positions in the model rest frame; all indices are welded vertex ids
+// (Rig::welding) and bone indices of BakedFields::bones.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/base/params.h"
+#include "isoskin/implicit/global_field.h"
+#include "isoskin/rig/rest_mesh.h"
+#include "isoskin/rig/rig.h"
+
+namespace isoskin {
+
+struct SkinBinding {
+  std::vector<std::vector<uint16_t>> bones;  ///< per vertex: own bones, sorted; may be empty
+  std::vector<double> iso;                   ///< per vertex: rest iso value of the own bones
+  std::vector<double> excess;                ///< per vertex: rest excess of the obstacles
+  std::vector<int> home;          ///< per vertex: the own bone whose field wins at rest, or -1
+  std::vector<double> radius;     ///< per vertex: r of its dominant bone's field (model units)
+  std::vector<float> confidence;  ///< per vertex, in [0, 1]
+
+  size_t size() const { return iso.size(); }
+};
+
+/// The binding of every welded vertex of `rig` (its rest mesh `mesh`). `field` is the rig's
+/// global field (its pose is ignored: it is evaluated at rest). Uses
+/// correction.influence_weight and the confidence parameters. Deterministic.
+SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& field,
+                     const CorrectionParams& params);
+
+/// Whether bone `bone` is one of `binding.bones[vertex]`.
+inline bool ownsBone(const SkinBinding& binding, size_t vertex, uint16_t bone) {
+  const std::vector<uint16_t>& b = binding.bones[vertex];
+  for (uint16_t x : b)
+    if (x == bone) return true;
+  return false;
+}
+
+}  // namespace isoskin
