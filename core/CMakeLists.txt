@@ -38,7 +38,8 @@ add_library(isoskin_core
   io/frame_range.cpp
   io/frame_sink.cpp
   io/obj_sequence_writer.cpp
-  io/pc2_writer.cpp
+  io/point_cache_writer.cpp
+  io/cache_axes.cpp
 )
 add_library(isoskin::core ALIAS isoskin_core)
 target_include_directories(isoskin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

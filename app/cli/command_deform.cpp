@@ -8,7 +8,9 @@
 #include "isoskin/base/error.h"
 #include "isoskin/base/params.h"
 #include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/io/cache_axes.h"
 #include "isoskin/io/frame_range.h"
+#include "isoskin/io/frame_sink.h"
 #include "isoskin/rig/rig_import.h"
 #include "isoskin/skinning/deform_sequence.h"
 #include "progress_line.h"
@@ -22,6 +24,8 @@ Command addDeformCommand(CLI::App& app) {
     std::string paramsFile;
     std::vector<std::string> rotations;
     std::string output;
+    std::string gltf = "baked";
+    std::string cacheAxes = "model";
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("deform", "Skin a clip frame by frame and write the frames");
@@ -34,8 +38,27 @@ Command addDeformCommand(CLI::App& app) {
                   "Implicit-skinning parameters JSON (sampling, field, composition, correction)");
   cmd->add_option("--rotate", o->rotations,
                   "Extra local rotation NAME=RX,RY,RZ (degrees, x then y then z), repeatable");
-  cmd->add_option("-o,--output", o->output, "OUT.pc2 (point cache) or a name with {frame} (OBJs)")
-      ->required();
+  cmd->add_option("-o,--output", o->output,
+                  "OUT.glb or OUT.gltf (glTF 2.0), OUT.pc2 or OUT.mdd (point cache), or a name "
+                  "with {frame} (one OBJ per frame)")
+      ->required()
+      ->check(
+          [](const std::string& path) {
+            return isKnownOutput(path)
+                       ? std::string()
+                       : "'" + path + "' is not an output format: use " + kOutputFormats;
+          },
+          "OUT");
+  cmd->add_option("--gltf", o->gltf,
+                  "glTF content: baked (the frames as morph targets, no skin) or skinned (the "
+                  "skin and joint animation, the correction as corrective morph targets)")
+      ->check(CLI::IsMember({"baked", "skinned"}))
+      ->default_val("baked");
+  cmd->add_option("--cache-axes", o->cacheAxes,
+                  "Axes of PC2/MDD positions: model (the file's) or blender (x, -z, y: Blender's "
+                  "Mesh Cache defaults fit a glTF import)")
+      ->check(CLI::IsMember({"model", "blender"}))
+      ->default_val("model");
   return [o]() {
     const Rig rig = loadModel(o->in.model, o->in.anims);
     const AnimationClip* clip = findClipOption(rig, o->in.clip);
@@ -61,11 +84,19 @@ Command addDeformCommand(CLI::App& app) {
     } else {
       deformer = makeBaseDeformer(rig, o->method);
     }
-    std::unique_ptr<FrameSink> sink = makeFrameSink(o->output, rig);
+    ExportOptions options;
+    options.gltf = o->gltf == "skinned" ? GltfMode::Skinned : GltfMode::Baked;
+    options.cacheAxes = parseCacheAxes(o->cacheAxes);
+    options.poseAt = poseAt;
+    if (clip != nullptr) options.clipName = clip->name;
+    std::unique_ptr<FrameSink> sink = makeFrameSink(o->output, rig, options);
     deformSequence(range.frames(), fps, poseAt, *deformer, *sink, progress);
+    printWarnings(sink->warnings());
     std::printf("wrote %zu frames of %zu vertices (%s, clip %s) to %s\n", range.frames().size(),
                 rig.vertexCount(), o->method.c_str(),
                 clip ? clip->name.c_str() : "none (rest pose)", sink->describe().c_str());
+    for (const std::string& note : sink->notes())
+      std::printf("%s\n", note.c_str());
     return kOk;
   };
 }

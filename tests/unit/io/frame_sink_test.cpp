@@ -62,6 +62,64 @@ TEST(Pc2Writer, WritesTheStandardHeaderAndSampleMajorFloats) {
   EXPECT_EQ(at<float>(b, frame2 + 8), rig.restPositions[0].z);
 }
 
+uint32_t beU32(const std::vector<char>& bytes, size_t offset) {
+  uint32_t v = 0;
+  for (size_t i = 0; i < 4; ++i)
+    v = (v << 8) | static_cast<unsigned char>(bytes[offset + i]);
+  return v;
+}
+
+float beFloat(const std::vector<char>& bytes, size_t offset) {
+  const uint32_t u = beU32(bytes, offset);
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+
+TEST(MddWriter, WritesBigEndianCountsTimesAndFrameMajorFloats) {
+  const Rig rig = makeArmRig();
+  const fs::path out = freshDir("mdd") / "arm.MDD";
+  auto sink = makeFrameSink(out.string(), rig);
+  sink->begin(rig.vertexCount(), {3, 6}, 24.0);
+  for (int f : {3, 6}) {
+    std::vector<glm::vec3> p = rig.restPositions;
+    p[2] = glm::vec3(static_cast<float>(f), -1.5f, 0.25f);
+    sink->write(f, p);
+  }
+  EXPECT_FALSE(fs::exists(out)) << "visible before commit";
+  sink->commit();
+  const std::vector<char> b = readAll(out);
+  const size_t n = rig.vertexCount();
+  ASSERT_EQ(b.size(), 8u + 2u * 4u + 2u * n * 12u);
+  EXPECT_EQ(beU32(b, 0), 2u);
+  EXPECT_EQ(beU32(b, 4), n);
+  EXPECT_FLOAT_EQ(beFloat(b, 8), 3.0f / 24.0f);  // seconds
+  EXPECT_FLOAT_EQ(beFloat(b, 12), 6.0f / 24.0f);
+  const size_t frame1 = 16 + n * 12;
+  EXPECT_EQ(beFloat(b, frame1 + 2 * 12), 6.0f);
+  EXPECT_EQ(beFloat(b, frame1 + 2 * 12 + 4), -1.5f);
+  EXPECT_EQ(beFloat(b, frame1 + 2 * 12 + 8), 0.25f);
+  EXPECT_EQ(beFloat(b, 16 + 4), rig.restPositions[0].y);
+}
+
+TEST(PointCache, BlenderAxesAreXMinusZY) {
+  const Rig rig = makeArmRig();
+  const fs::path out = freshDir("axes") / "arm.pc2";
+  ExportOptions options;
+  options.cacheAxes = CacheAxes::Blender;
+  auto sink = makeFrameSink(out.string(), rig, options);
+  std::vector<glm::vec3> p = rig.restPositions;
+  p[0] = glm::vec3(1.0f, 2.0f, 3.0f);
+  sink->begin(rig.vertexCount(), {0}, 30.0);
+  sink->write(0, p);
+  sink->commit();
+  const std::vector<char> b = readAll(out);
+  EXPECT_EQ(at<float>(b, 32), 1.0f);
+  EXPECT_EQ(at<float>(b, 36), -3.0f);
+  EXPECT_EQ(at<float>(b, 40), 2.0f);
+  EXPECT_THROW(parseCacheAxes("z"), InputError);
+}
+
 TEST(Pc2Writer, AnUnfinishedExportLeavesNoFile) {
   const Rig rig = makeArmRig();
   const fs::path dir = freshDir("pc2_abort");
@@ -97,6 +155,9 @@ TEST(ObjSequenceWriter, OneCompleteObjPerFrame) {
 TEST(FrameSink, RejectsUnknownOutputsAndMissingFolders) {
   const Rig rig = makeArmRig();
   EXPECT_THROW(makeFrameSink("out.fbx", rig), InputError);
+  EXPECT_FALSE(isKnownOutput("out.fbx"));
+  EXPECT_TRUE(isKnownOutput("out.PC2"));
+  EXPECT_TRUE(isKnownOutput("f_{frame}.obj"));
   auto sink = makeFrameSink("/nonexistent-folder/x.pc2", rig);
   EXPECT_THROW(sink->begin(rig.vertexCount(), {0}, 30.0), InputError);
 }
