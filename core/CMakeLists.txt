@@ -3,7 +3,9 @@ add_library(isoskin_core
   base/params.cpp
   rig/animation.cpp
   rig/default_rig.cpp
+  rig/gltf_file.cpp
   rig/gltf_preflight.cpp
+  rig/gltf_samplers.cpp
   rig/pose.cpp
   rig/rig.cpp
   rig/rig_import.cpp

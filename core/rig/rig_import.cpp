@@ -14,6 +14,7 @@
 #include "isoskin/base/error.h"
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/gltf_preflight.h"
+#include "isoskin/rig/gltf_samplers.h"
 #include "isoskin/rig/weights.h"
 #include "isoskin/rig/weld.h"
 
@@ -211,6 +212,7 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
     }
     clips.push_back(std::move(clip));
   }
+  if (isGltf(path)) applyGltfSamplers(path, rig, clips, report.warnings);  // modes, tangents
   return clips;
 }
 

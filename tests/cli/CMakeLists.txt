@@ -183,7 +183,8 @@ find_package(Python3 COMPONENTS Interpreter)
 set(reference_cases
   "fox/Fox.glb|0|7" "fox/Fox.glb|1|13" "fox/Fox.glb|2|7" "cesium_man/cesium_man.gltf|0|13"
   "mannequiny/mannequiny.glb|5|7" "quaternius_robot/robot.glb|5|13"
-  "simple_skin/simple_skin.gltf|0|7" "rigged_simple/rigged_simple.gltf|0|13")
+  "simple_skin/simple_skin.gltf|0|7" "rigged_simple/rigged_simple.gltf|0|13"
+  "mesh2motion_horse/horse-animations.glb|13|13" "mesh2motion_horse/horse-animations.glb|5|40")
 foreach(case IN LISTS reference_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 model)
@@ -201,3 +202,22 @@ foreach(case IN LISTS reference_cases)
                    --cli ${cli} --model ${models}/${model} --clip ${clip} --frame ${frame})
   set_tests_properties(${name} PROPERTIES LABELS cli)
 endforeach()
+
+# STEP and CUBICSPLINE samplers (read from the file: Assimp 5.2 drops the mode) against the same
+# reference, on a generated strip whose keys and tangents differ strongly, between keys.
+if(Python3_Interpreter_FOUND)
+  foreach(mode STEP CUBICSPLINE)
+    add_test(NAME cli.make_sampler_gltf.${mode}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_sampler_gltf.py
+                     --interpolation ${mode} -o ${tmp}/sampler_${mode}.gltf)
+    set_tests_properties(cli.make_sampler_gltf.${mode} PROPERTIES LABELS cli
+                         FIXTURES_SETUP sampler_${mode})
+    foreach(frame 4 11 22)
+      add_test(NAME cli.reference_lbs.sampler_${mode}.frame${frame}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_skin.py
+                       --cli ${cli} --model ${tmp}/sampler_${mode}.gltf --clip 0 --frame ${frame})
+      set_tests_properties(cli.reference_lbs.sampler_${mode}.frame${frame} PROPERTIES LABELS cli
+                           FIXTURES_REQUIRED sampler_${mode})
+    endforeach()
+  endforeach()
+endif()

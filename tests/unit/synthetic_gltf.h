@@ -19,8 +19,26 @@ struct SyntheticGltf {
   bool badJointNode = false;      // the skin names node 99, which does not exist
   bool noInverseBind = false;     // the skin has no inverseBindMatrices (valid glTF: identity)
   bool byteWeights = false;       // WEIGHTS_0 is normalised UNSIGNED_BYTE
-  const char* interpolation = nullptr;  // adds a clip turning "tip" with this sampler mode
+  const char* interpolation = nullptr;  // adds a clip turning and moving "tip" (syntheticKeys)
 };
+
+/// The keys of the synthetic clip "turn" (times 0 and 1 s) on node "tip": rotation (x, y, z, w)
+/// and translation. CUBICSPLINE adds the tangents of syntheticTangents(), in glTF's order
+/// in-tangent, value, out-tangent per key.
+inline const float* syntheticRotationKeys() {
+  static const float q[8] = {0, 0, 0, 1, 0, 0, 0.7071068f, 0.7071068f};
+  return q;
+}
+inline const float* syntheticTranslationKeys() {
+  static const float t[6] = {0, 1, 0, 0.5f, 2, 0};
+  return t;
+}
+/// Per key k = 0, 1: rotation in (4), rotation out (4), translation in (3), translation out (3).
+inline const float* syntheticTangents(int k) {
+  static const float a[2][14] = {{0, 0, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 3, 0, 0},
+                                 {0, 0, 0.2f, 0, 0, 0, 0, 0, 0, -2, 0, 0, 0, 0}};
+  return a[k];
+}
 
 inline std::string base64(const std::vector<uint8_t>& in) {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -65,8 +83,29 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
       append(b, (k % 5 == 0) ? 1.0f : (k == 13 && j == 1 ? -1.0f : 0.0f));
   for (float t : {0.0f, 1.0f})
     append(b, t);  // key times: offset 232
-  for (float q : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.7071068f, 0.7071068f})
-    append(b, q);  // 240
+  const bool cubic = o.interpolation != nullptr && std::string(o.interpolation) == "CUBICSPLINE";
+  for (int k = 0; k < 2; ++k) {  // rotation output: offset 240
+    if (cubic)
+      for (int c = 0; c < 4; ++c)
+        append(b, syntheticTangents(k)[c]);
+    for (int c = 0; c < 4; ++c)
+      append(b, syntheticRotationKeys()[4 * k + c]);
+    if (cubic)
+      for (int c = 0; c < 4; ++c)
+        append(b, syntheticTangents(k)[4 + c]);
+  }
+  const size_t translationAt = b.size();
+  for (int k = 0; k < 2; ++k) {  // translation output
+    if (cubic)
+      for (int c = 0; c < 3; ++c)
+        append(b, syntheticTangents(k)[8 + c]);
+    for (int c = 0; c < 3; ++c)
+      append(b, syntheticTranslationKeys()[3 * k + c]);
+    if (cubic)
+      for (int c = 0; c < 3; ++c)
+        append(b, syntheticTangents(k)[11 + c]);
+  }
+  const size_t perKey = cubic ? 3 : 1;
   const std::string uri = "data:application/octet-stream;base64," + base64(b);
   std::string attrs = R"("POSITION": 0)";
   if (!o.noSkin) attrs += R"(, "JOINTS_0": 2, "WEIGHTS_0": 3)";
@@ -78,8 +117,10 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
           ? ""
           : std::string(
                 R"(, "animations": [{"name": "turn", "samplers": [{"input": 5, "output": 6, "interpolation": ")") +
+                o.interpolation + R"("}, {"input": 5, "output": 7, "interpolation": ")" +
                 o.interpolation +
-                R"("}], "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}])";
+                R"("}], "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}, )"
+                R"({"sampler": 1, "target": {"node": 2, "path": "translation"}}]}])";
   const std::string json =
       std::string(R"({
   "asset": {"version": "2.0"},
@@ -100,7 +141,11 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
     {"buffer": 0, "byteOffset": 56, "byteLength": 48},
     {"buffer": 0, "byteOffset": 104, "byteLength": 128},
     {"buffer": 0, "byteOffset": 232, "byteLength": 8},
-    {"buffer": 0, "byteOffset": 240, "byteLength": 32}],
+    {"buffer": 0, "byteOffset": 240, "byteLength": )" +
+      std::to_string(translationAt - 240) + R"(},
+    {"buffer": 0, "byteOffset": )" +
+      std::to_string(translationAt) + R"(, "byteLength": )" +
+      std::to_string(b.size() - translationAt) + R"(}],
   "accessors": [
     {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
     {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
@@ -109,8 +154,10 @@ inline std::string writeSyntheticGltf(const std::string& path, const SyntheticGl
       weightType + R"(, "count": 3, "type": "VEC4"},
     {"bufferView": 4, "componentType": 5126, "count": 2, "type": "MAT4"},
     {"bufferView": 5, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
-    {"bufferView": 6, "componentType": 5126, "count": 2, "type": "VEC4"}])" +
-      anim + R"(
+    {"bufferView": 6, "componentType": 5126, "count": )" +
+      std::to_string(2 * perKey) + R"(, "type": "VEC4"},
+    {"bufferView": 7, "componentType": 5126, "count": )" +
+      std::to_string(2 * perKey) + R"(, "type": "VEC3"}])" + anim + R"(
 }
 )";
   std::ofstream(path, std::ios::binary) << json;

@@ -120,22 +120,6 @@ TEST(RigImportBadInput, MalformedJson) {
   EXPECT_NE(importError(p.string()).find("malformed"), std::string::npos);
 }
 
-TEST(RigImportBadInput, StepInterpolationIsReportedAndClipsStillLoad) {
-  for (const char* mode : {"LINEAR", "STEP"}) {
-    test::SyntheticGltf o;
-    o.interpolation = mode;
-    const std::string p =
-        test::writeSyntheticGltf((scratch() / (std::string(mode) + ".gltf")).string(), o);
-    ImportReport report;
-    const Rig rig = importRig(p, report);
-    ASSERT_EQ(rig.clips.size(), 1u);
-    const bool warned =
-        std::any_of(report.warnings.begin(), report.warnings.end(),
-                    [](const std::string& w) { return w.find("STEP") != std::string::npos; });
-    EXPECT_EQ(warned, std::string(mode) == "STEP") << mode;
-  }
-}
-
 TEST(RigImportBadInput, AnimationFileWithoutMatchingJoints) {
   ISOSKIN_REQUIRE_MODELS();
   ImportReport report;

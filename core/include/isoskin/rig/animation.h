@@ -1,6 +1,8 @@
 #pragma once
-// Animation clips: per-joint translation, rotation and scale key tracks, sampled with lerp
-// (translation, scale) and shortest-path slerp (rotation). Times are in seconds.
+// Animation clips: per-joint translation, rotation and scale key tracks, sampled as glTF 2.0
+// samplers are (spec section 3.11 and appendix C): LINEAR with lerp (translation, scale) and
+// shortest-path slerp (rotation), STEP, or CUBICSPLINE (Hermite with in- and out-tangents,
+// quaternions normalised after). Times are in seconds.
 
 #include <string>
 #include <vector>
@@ -9,11 +11,17 @@
 
 namespace isoskin {
 
+enum class Interpolation { Linear, Step, CubicSpline };
+
 /// Keys sorted by time. An empty track means "keep the joint's rest value".
 template <class T>
 struct Track {
   std::vector<float> times;  // seconds, strictly increasing
   std::vector<T> values;     // same size as times
+  Interpolation interpolation = Interpolation::Linear;
+  /// CubicSpline only, same size as times: the in-tangent a_k and out-tangent b_k of each key
+  /// (value units per second; glTF's order in, value, out).
+  std::vector<T> inTangents, outTangents;
   bool empty() const { return times.empty(); }
 };
 
@@ -31,8 +39,9 @@ struct AnimationClip {
   std::vector<NodeChannel> channels;
 };
 
-/// Value of a track at time t (seconds): the key at a key time, lerp/slerp between keys, the
-/// first or last key outside them, `fallback` when the track is empty.
+/// Value of a track at time t (seconds): the key at a key time; between keys k and k+1 the key
+/// k (Step), lerp/slerp (Linear) or the Hermite spline of the glTF spec (CubicSpline); the
+/// first or last key outside them; `fallback` when the track is empty.
 glm::vec3 sampleTrack(const Track<glm::vec3>& track, float t, const glm::vec3& fallback);
 glm::quat sampleTrack(const Track<glm::quat>& track, float t, const glm::quat& fallback);
 
