@@ -10,6 +10,7 @@ add_library(isoskin_core
   rig/rig.cpp
   rig/rig_import.cpp
   rig/rig_info.cpp
+  rig/source_surface_import.cpp
   rig/subdivide.cpp
   rig/transform.cpp
   rig/vertex_normals.cpp
@@ -38,7 +39,11 @@ add_library(isoskin_core
   quality/triangle_bvh.cpp
   io/atomic_file.cpp
   io/frame_range.cpp
+  io/frame_normals.cpp
   io/frame_sink.cpp
+  io/gltf_builder.cpp
+  io/gltf_skin.cpp
+  io/gltf_writer.cpp
   io/obj_sequence_writer.cpp
   io/point_cache_writer.cpp
   io/cache_axes.cpp

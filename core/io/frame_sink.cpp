@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "isoskin/base/error.h"
+#include "isoskin/io/gltf_writer.h"
 #include "isoskin/io/obj_sequence_writer.h"
 #include "isoskin/io/point_cache_writer.h"
 
@@ -22,12 +23,13 @@ std::string lowerExtension(const std::string& path) {
 }  // namespace
 
 const char* const kOutputFormats =
-    ".pc2 (PC2 point cache), .mdd (MDD point cache) or a name with {frame} (one OBJ per frame)";
+    ".glb or .gltf (glTF 2.0), .pc2 (PC2 point cache), .mdd (MDD point cache) or a name with "
+    "{frame} (one OBJ per frame)";
 
 bool isKnownOutput(const std::string& path) {
   if (path.find("{frame}") != std::string::npos) return true;
   const std::string ext = lowerExtension(path);
-  return ext == ".pc2" || ext == ".mdd";
+  return ext == ".glb" || ext == ".gltf" || ext == ".pc2" || ext == ".mdd";
 }
 
 std::unique_ptr<FrameSink> makeFrameSink(const std::string& path, const Rig& rig,
@@ -35,6 +37,7 @@ std::unique_ptr<FrameSink> makeFrameSink(const std::string& path, const Rig& rig
   if (path.find("{frame}") != std::string::npos)
     return std::make_unique<ObjSequenceWriter>(path, rig);
   const std::string ext = lowerExtension(path);
+  if (ext == ".glb" || ext == ".gltf") return std::make_unique<GltfWriter>(path, rig, options);
   if (ext == ".pc2")
     return std::make_unique<PointCacheWriter>(path, PointCacheWriter::Format::Pc2,
                                               options.cacheAxes);

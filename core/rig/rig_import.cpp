@@ -17,6 +17,7 @@
 #include "isoskin/rig/gltf_samplers.h"
 #include "isoskin/rig/weights.h"
 #include "isoskin/rig/weld.h"
+#include "source_surface_import.h"
 
 namespace isoskin {
 namespace {
@@ -449,6 +450,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
 
   size_t matched = 0;
   rig.clips = convertClips(*scene, rig, path, report, matched);
+  importSourceSurface(*scene, path, skinned, meshToModel, rig, report.warnings);  // for export
   rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal());
   validateRig(rig, path);
   return rig;

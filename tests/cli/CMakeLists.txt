@@ -62,7 +62,7 @@ isoskin_cli_test(deform_bad_rotate 1 ARGS deform default --rotate knee=90,0,0 --
 isoskin_cli_test(deform_unknown_clip 1 ARGS deform default --clip run --method lbs -o ${tmp}/c.pc2
                  STDERR "no clip 'run'" NO_FILE ${tmp}/c.pc2)
 isoskin_cli_test(deform_unknown_output 2 ARGS deform default --method lbs -o ${tmp}/out.fbx
-                 STDERR "out.fbx' is not an output format: use .pc2.*.mdd.*\\{frame\\}"
+                 STDERR "out.fbx' is not an output format: use .glb.*.gltf.*.pc2.*.mdd.*\\{frame\\}"
                  NO_FILE ${tmp}/out.fbx)
 # MDD: 8-byte big-endian header, 61 times, 61 frames of 2594 vertices: 8 + 61 * 4 + 61 * 2594 * 12.
 isoskin_cli_test(deform_default_mdd 0 ARGS deform default --clip bend --method dqs -o ${tmp}/bend.mdd

@@ -76,14 +76,12 @@ def load_gltf(path):
 def read_accessor(doc, buffers, index, allow_normalized=True):
     """Accessor data as a list of tuples of floats (normalized integers mapped to [0,1]/[-1,1])."""
     acc = doc['accessors'][index]
-    if 'sparse' in acc:
-        sys.exit(f'accessor {index} is sparse: sparse accessors are not supported by this check')
     fmt, size, norm = COMPONENT[acc['componentType']]
     n, count = NCOMP[acc['type']], acc['count']
     if acc['type'] in ('MAT2', 'MAT3') and size < 4:
         sys.exit(f'accessor {index}: padded {acc["type"]} of {size}-byte components not supported')
-    if 'bufferView' not in acc:  # spec: no buffer view means all zeros
-        return [(0.0,) * n] * count
+    if 'bufferView' not in acc:  # spec: no buffer view means all zeros (before sparse values)
+        return apply_sparse(doc, buffers, acc, [(0.0,) * n] * count, allow_normalized)
     view = doc['bufferViews'][acc['bufferView']]
     data = buffers[view['buffer']]
     start = view.get('byteOffset', 0) + acc.get('byteOffset', 0)
@@ -97,7 +95,29 @@ def read_accessor(doc, buffers, index, allow_normalized=True):
         flat = [max(c / norm, -1.0) for c in flat]
     else:
         flat = [float(c) for c in flat]
-    return [tuple(flat[i * n:(i + 1) * n]) for i in range(count)]
+    return apply_sparse(doc, buffers, acc, [tuple(flat[i * n:(i + 1) * n]) for i in range(count)],
+                        allow_normalized)
+
+
+def apply_sparse(doc, buffers, acc, elements, allow_normalized):
+    """The spec's sparse storage: `count` (index, value) pairs replace elements of the base."""
+    sparse = acc.get('sparse')
+    if not sparse:
+        return elements
+    elements = list(elements)
+    count, n = sparse['count'], NCOMP[acc['type']]
+    ifmt, isize, _ = COMPONENT[sparse['indices']['componentType']]
+    iview, vview = (doc['bufferViews'][sparse[k]['bufferView']] for k in ('indices', 'values'))
+    idx = struct.unpack_from(f'<{count}{ifmt}', buffers[iview['buffer']],
+                             iview.get('byteOffset', 0) + sparse['indices'].get('byteOffset', 0))
+    fmt, size, norm = COMPONENT[acc['componentType']]
+    flat = struct.unpack_from(f'<{count * n}{fmt}', buffers[vview['buffer']],
+                              vview.get('byteOffset', 0) + sparse['values'].get('byteOffset', 0))
+    if allow_normalized and acc.get('normalized') and norm is not None:
+        flat = [max(c / norm, -1.0) for c in flat]
+    for k, i in enumerate(idx):
+        elements[i] = tuple(float(c) for c in flat[k * n:(k + 1) * n])
+    return elements
 
 
 # ---- animation sampling ----------------------------------------------------------------------

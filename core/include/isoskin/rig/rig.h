@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "isoskin/rig/animation.h"
+#include "isoskin/rig/source_surface.h"
 #include "isoskin/rig/transform.h"
 
 namespace isoskin {
@@ -73,6 +74,7 @@ struct Rig {
   std::vector<AnimationClip> clips;
   std::vector<SourceMesh> meshes;  // the map back to the file's layout
   Welding welding;
+  SourceSurface surface;  // for export only: normals, UVs, materials (empty for rigs built in code)
 
   size_t vertexCount() const { return restPositions.size(); }
   /// Index of the joint with that name, or -1.
