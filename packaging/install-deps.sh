@@ -11,6 +11,7 @@ build_pkgs=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   clang-format python3
+  nodejs npm  # the Khronos glTF-Validator in the tests (npm installs it into the build tree)
 )
 runtime_pkgs=(xvfb xauth libgl1-mesa-dri mesa-utils-bin)
 

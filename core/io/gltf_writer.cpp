@@ -145,11 +145,14 @@ void GltfWriter::commit() {
       primitive["material"] = material[static_cast<size_t>(s.meshMaterial[m])];
     primitives.push_back(primitive);
   }
-  std::vector<float> weights(n, 0.0f), times, oneHot(n * n, 0.0f);
+  std::vector<float> weights(n, 0.0f), times, switches, oneHot(n * n, 0.0f);
   weights[0] = 1.0f;
   json names = json::array();
   for (size_t k = 0; k < n; ++k) {
     times.push_back(static_cast<float>(f.numbers[k] / f.fps));
+    // Frame k's target switches on half a frame before its time, so that a player sampling at
+    // the frame's time (which float seconds cannot hold exactly) is never a frame behind.
+    switches.push_back(static_cast<float>(std::max(0.0, (f.numbers[k] - 0.5) / f.fps)));
     oneHot[k * n + k] = 1.0f;
     names.push_back(frameName(f.numbers[k]));
   }
@@ -158,17 +161,17 @@ void GltfWriter::commit() {
                                 {"primitives", primitives},
                                 {"weights", weights},
                                 {"extras", {{"targetNames", names}}}}});
-  const size_t timeAccessor = gltf.addFloats(times, "SCALAR", true);
   json samplers = json::array(), channels = json::array();
   size_t meshNode = 0;
   if (f.corrector) {
-    meshNode = addSkeleton(gltf, rig_, f.poses, timeAccessor, samplers, channels);
+    meshNode =
+        addSkeleton(gltf, rig_, f.poses, gltf.addFloats(times, "SCALAR", true), samplers, channels);
   } else {
     doc["nodes"] = json::array({{{"name", name}, {"mesh", 0}}});
     doc["scenes"] = json::array({{{"nodes", {0}}}});
   }
   doc["scene"] = 0;
-  samplers.push_back({{"input", timeAccessor},
+  samplers.push_back({{"input", gltf.addFloats(switches, "SCALAR", true)},
                       {"output", gltf.addFloats(oneHot, "SCALAR", false)},
                       {"interpolation", "STEP"}});
   channels.push_back(

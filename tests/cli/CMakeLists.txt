@@ -221,3 +221,61 @@ if(Python3_Interpreter_FOUND)
     endforeach()
   endforeach()
 endif()
+
+# glTF export: each export is played by the tests' own glTF evaluator (gltf_reference_export.py:
+# weights and joint animation, sparse morph targets, skinning) and compared with isoskin's
+# frames (1e-6 of the diagonal baked, 1e-4 skinned), then checked by the Khronos glTF-Validator
+# (0 errors, 0 warnings). The validator is installed into the build tree by npm on first use.
+find_program(NODE_EXECUTABLE NAMES node nodejs)
+find_program(NPM_EXECUTABLE npm)
+set(validator_dir ${CMAKE_BINARY_DIR}/tests/gltf_validator)
+add_test(NAME cli.gltf_validator_setup
+         COMMAND ${CMAKE_COMMAND} -DNPM=${NPM_EXECUTABLE} -DDIR=${validator_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/setup_gltf_validator.cmake)
+set_tests_properties(cli.gltf_validator_setup PROPERTIES LABELS cli FIXTURES_SETUP gltf_validator
+                     SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 400)
+set(export_cases
+  "arm|default|bend|0:60:10|glb" "cesium_man|cesium_man/cesium_man.gltf|0||gltf"
+  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:250:10|glb")
+foreach(case IN LISTS export_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 stem)
+  list(GET parts 1 model)
+  list(GET parts 2 clip)
+  list(GET parts 3 frames)
+  list(GET parts 4 ext)
+  if(NOT model STREQUAL "default")
+    set(model ${models}/${model})
+  endif()
+  set(frame_args)
+  if(frames)
+    set(frame_args --frames ${frames})
+  endif()
+  foreach(mode baked skinned)
+    set(name ${stem}_${mode})
+    set(file ${tmp}/export_${name}.${ext})
+    if(mode STREQUAL "baked")
+      set(tolerance 1e-6)
+    else()
+      set(tolerance 1e-4)
+    endif()
+    if(NOT Python3_Interpreter_FOUND OR (NOT stem STREQUAL "arm" AND NOT IS_DIRECTORY "${models}"))
+      add_test(NAME cli.gltf_export.${name} COMMAND ${CMAKE_COMMAND} -E echo
+               "SKIPPED: python3 or the shared models folder absent")
+      set_tests_properties(cli.gltf_export.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" LABELS cli)
+      continue()
+    endif()
+    add_test(NAME cli.gltf_export.${name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_export.py
+                     --cli ${cli} --model ${model} --clip ${clip} ${frame_args} --method implicit
+                     --gltf ${mode} --ext ${ext} --tolerance ${tolerance} --keep ${file})
+    set_tests_properties(cli.gltf_export.${name} PROPERTIES LABELS cli FIXTURES_SETUP export_${name})
+    add_test(NAME cli.gltf_validator.${name}
+             COMMAND ${CMAKE_COMMAND} -DNODE=${NODE_EXECUTABLE} -DDIR=${validator_dir}
+                     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js -DFILE=${file}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gltf_validator.cmake)
+    set_tests_properties(cli.gltf_validator.${name} PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "gltf_validator;export_${name}"
+                         SKIP_REGULAR_EXPRESSION "SKIPPED")
+  endforeach()
+endforeach()

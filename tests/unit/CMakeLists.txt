@@ -29,6 +29,7 @@ add_executable(isoskin_unit_tests
   quality/triangle_bvh_test.cpp
   io/frame_range_test.cpp
   io/frame_sink_test.cpp
+  io/gltf_writer_test.cpp
 )
 target_link_libraries(isoskin_unit_tests PRIVATE isoskin::core Eigen3::Eigen GTest::gtest GTest::gtest_main
                                                  TBB::tbb isoskin_warnings)

@@ -6,7 +6,8 @@
 // colour factor and texture) where the source has them, and one morph target per frame
 // (POSITION and NORMAL deltas; sparse where most of a frame's deltas are zero, see
 // GltfBuilder::addDeltas), played by a STEP weights animation that turns frame k's target fully
-// on at time frame_k / fps. Names (mesh, nodes, materials, clip, "frame NNNN" target names in
+// on from half a frame before its time frame_k / fps (the first from 0) until half a frame
+// before the next one's. Names (mesh, nodes, materials, clip, "frame NNNN" target names in
 // mesh.extras.targetNames) and the source's copyright are carried over.
 //
 // Baked: no skin; the mesh node sits at the root with no transform, so playing the file gives
