@@ -1,6 +1,7 @@
 add_subdirectory(layout)
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(interop)
 add_subdirectory(bench)
 add_subdirectory(render)
 if(ISOSKIN_BUILD_GUI)
