@@ -1,6 +1,8 @@
 #include "isoskin/io/atomic_file.h"
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -19,7 +21,9 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
                               "-" + std::to_string(counter++)))
               .string();
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError(path, "cannot create the output file (does the folder exist?)");
+  if (!out_)
+    throw InputError(path, std::string("cannot create the output file (") + std::strerror(errno) +
+                               "; does the folder exist and may it be written?)");
 }
 
 AtomicFile::~AtomicFile() {

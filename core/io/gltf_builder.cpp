@@ -1,12 +1,8 @@
 #include "gltf_builder.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstring>
-#include <filesystem>
 #include <limits>
-
-#include "isoskin/io/atomic_file.h"
 
 namespace isoskin {
 namespace {
@@ -141,17 +137,12 @@ size_t GltfBuilder::addJoints(const std::vector<uint16_t>& joints, bool bytes) {
   return addAccessor(std::move(a));
 }
 
-uint64_t GltfBuilder::write(const std::string& path) const {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool glb = ext == ".glb";
+uint64_t GltfBuilder::write(AtomicFile& file, bool glb) const {
   json doc = doc_;
   json buffer = {{"byteLength", bin_.size()}};
   if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + base64(bin_);
   if (!bin_.empty()) doc["buffers"] = json::array({buffer});
   std::string text = doc.dump();
-  AtomicFile file(path);
   std::ofstream& out = file.stream();
   uint64_t size = 0;
   if (glb) {

@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "isoskin/io/atomic_file.h"
+
 namespace isoskin {
 
 class GltfBuilder {
@@ -32,8 +34,8 @@ class GltfBuilder {
   /// Unsigned-byte or unsigned-short integers (JOINTS_n), `type` VEC4.
   size_t addJoints(const std::vector<uint16_t>& joints, bool bytes);
 
-  /// Writes the asset to `path` (.glb or .gltf by its extension) atomically. Returns the bytes.
-  uint64_t write(const std::string& path) const;
+  /// Writes the asset into `file` as .glb (`glb`) or .gltf and commits it. Returns the bytes.
+  uint64_t write(AtomicFile& file, bool glb) const;
 
  private:
   size_t addAccessor(nlohmann::json accessor);

@@ -1,7 +1,9 @@
 #include "isoskin/io/gltf_writer.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "frame_normals.h"
 #include "gltf_builder.h"
@@ -76,6 +78,7 @@ GltfWriter::~GltfWriter() = default;
 void GltfWriter::begin(size_t vertexCount, const std::vector<int>& frames, double fps) {
   if (vertexCount != rig_.vertexCount()) throw InputError(path_, "wrong vertex count");
   if (frames.empty()) throw InputError(path_, "no frames to write");
+  file_ = std::make_unique<AtomicFile>(path_);
   frames_ = std::make_unique<Frames>(rig_);
   frames_->numbers = frames;
   frames_->fps = fps;
@@ -181,7 +184,10 @@ void GltfWriter::commit() {
                     {"samplers", samplers},
                     {"channels", channels}}});
 
-  gltf.write(path_);
+  std::string ext = std::filesystem::path(path_).extension().string();
+  for (char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  gltf.write(*file_, ext == ".glb");
   maxError_ = f.maxError;
   const double diagonal = std::max(1e-30, static_cast<double>(rig_.boundingDiagonal()));
   char buf[200];

@@ -236,7 +236,8 @@ set_tests_properties(cli.gltf_validator_setup PROPERTIES LABELS cli FIXTURES_SET
                      SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 400)
 set(export_cases
   "arm|default|bend|0:60:10|glb" "cesium_man|cesium_man/cesium_man.gltf|0||gltf"
-  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:250:10|glb")
+  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:250:10|glb"
+  "no_clip|pab_generic_man/arnaud.fbx|||glb")
 foreach(case IN LISTS export_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 stem)
@@ -250,6 +251,9 @@ foreach(case IN LISTS export_cases)
   set(frame_args)
   if(frames)
     set(frame_args --frames ${frames})
+  endif()
+  if(NOT clip STREQUAL "")
+    list(APPEND frame_args --clip ${clip})
   endif()
   foreach(mode baked skinned)
     set(name ${stem}_${mode})
@@ -267,7 +271,7 @@ foreach(case IN LISTS export_cases)
     endif()
     add_test(NAME cli.gltf_export.${name}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_export.py
-                     --cli ${cli} --model ${model} --clip ${clip} ${frame_args} --method implicit
+                     --cli ${cli} --model ${model} ${frame_args} --method implicit
                      --gltf ${mode} --ext ${ext} --tolerance ${tolerance} --keep ${file})
     set_tests_properties(cli.gltf_export.${name} PROPERTIES LABELS cli FIXTURES_SETUP export_${name})
     add_test(NAME cli.gltf_validator.${name}
@@ -278,4 +282,21 @@ foreach(case IN LISTS export_cases)
                          FIXTURES_REQUIRED "gltf_validator;export_${name}"
                          SKIP_REGULAR_EXPRESSION "SKIPPED")
   endforeach()
+endforeach()
+
+# Bad output: a model without a clip exports its one posed frame; an unwritable folder and a full
+# disk are clear errors (exit 1) that leave no file.
+isoskin_cli_test(deform_no_clip_glb 0 ARGS deform ${models}/pab_generic_man/arnaud.fbx --method dqs
+                 -o ${tmp}/arnaud.glb STDOUT "wrote 1 frames.*clip none.*arnaud.glb: [0-9]+ bytes.*1 morph targets"
+                 MODELS)
+isoskin_cli_test(deform_unwritable_folder 1 ARGS deform default --method lbs -o /proc/isoskin.glb
+                 STDERR "/proc/isoskin.glb: cannot create the output file" NO_FILE /proc/isoskin.glb)
+foreach(kind glb:baked gltf:skinned mdd:baked)
+  string(REPLACE ":" ";" k ${kind})
+  list(GET k 0 ext)
+  list(GET k 1 mode)
+  add_test(NAME cli.deform_full_disk_${ext}
+           COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DDIR=${tmp}/tiny_${ext} -DOUT=arm.${ext}
+                   "-DEXTRA=--gltf|${mode}" -P ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.cmake)
+  set_tests_properties(cli.deform_full_disk_${ext} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "SKIPPED")
 endforeach()

@@ -139,9 +139,7 @@ TEST(GltfWriter, ANeverCommittedExportLeavesNothingAndBadFoldersAreNamed) {
   }
   EXPECT_TRUE(fs::is_empty(dir));
   auto sink = makeFrameSink((dir / "no" / "such" / "arm.glb").string(), rig);
-  sink->begin(rig.vertexCount(), {0}, 30.0);
-  sink->write(0, rig.restPositions);
-  EXPECT_THROW(sink->commit(), InputError);
+  EXPECT_THROW(sink->begin(rig.vertexCount(), {0}, 30.0), InputError);  // before any work
   ExportOptions skinned;
   skinned.gltf = GltfMode::Skinned;
   EXPECT_THROW(makeFrameSink((dir / "arm.glb").string(), rig, skinned), InputError);  // no poses

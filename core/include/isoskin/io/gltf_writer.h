@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "isoskin/io/atomic_file.h"
 #include "isoskin/io/frame_sink.h"
 
 namespace isoskin {
@@ -53,6 +54,7 @@ class GltfWriter : public FrameSink {
   const Rig& rig_;
   ExportOptions options_;
   std::unique_ptr<Frames> frames_;
+  std::unique_ptr<AtomicFile> file_;  // opened by begin(): an unwritable folder fails early
   std::vector<std::string> notes_, warnings_;
   double maxError_ = 0.0;
 };

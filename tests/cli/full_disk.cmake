@@ -1,0 +1,26 @@
+# An export onto a full disk: a 64 KiB tmpfs (needs root and mount rights; SKIPPED otherwise).
+# The CLI must exit 1 naming the file and leave nothing behind, not even its temporary file.
+#   -DCLI=isoskin-cli -DDIR=mount point -DOUT=file name -DEXTRA=args (| separated)
+cmake_minimum_required(VERSION 3.22)
+file(MAKE_DIRECTORY ${DIR})
+execute_process(COMMAND mount -t tmpfs -o size=64k tmpfs ${DIR} RESULT_VARIABLE mrc
+                ERROR_VARIABLE merr)
+if(NOT mrc EQUAL 0)
+  message("SKIPPED: cannot mount a small tmpfs here: ${merr}")
+  return()
+endif()
+string(REPLACE "|" ";" extra "${EXTRA}")
+execute_process(COMMAND ${CLI} deform default --clip bend --method lbs ${extra} -o ${DIR}/${OUT}
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+file(GLOB left ${DIR}/* ${DIR}/.*)
+execute_process(COMMAND umount ${DIR})
+message("exit ${rc}\n${err}")
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "expected exit code 1, got ${rc}")
+endif()
+if(NOT err MATCHES "${OUT}: writing the output failed \\(disk full\\?\\)")
+  message(FATAL_ERROR "no clear message naming the file")
+endif()
+if(left)
+  message(FATAL_ERROR "left behind: ${left}")
+endif()
