@@ -9,6 +9,7 @@ add_executable(isoskin_unit_tests
   rig/pose_test.cpp
   rig/rig_import_bad_input_test.cpp
   rig/rig_import_test.cpp
+  rig/source_surface_test.cpp
   rig/subdivide_test.cpp
   rig/weights_test.cpp
   rig/weld_test.cpp
