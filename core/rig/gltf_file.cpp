@@ -103,39 +103,28 @@ size_t componentSize(int type) {
   }
 }
 
+template <class T>
+float load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return static_cast<float>(v);
+}
+
 /// One component at `p` of glTF component type `type`, normalised when asked (spec 3.11).
 float component(const char* p, int type, bool normalized) {
   switch (type) {
-    case 5120: {
-      int8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? std::max(v / 127.0f, -1.0f) : v;
-    }
-    case 5121: {
-      uint8_t v;
-      std::memcpy(&v, p, 1);
-      return normalized ? v / 255.0f : v;
-    }
-    case 5122: {
-      int16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? std::max(v / 32767.0f, -1.0f) : v;
-    }
-    case 5123: {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0f : v;
-    }
-    case 5125: {
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      return static_cast<float>(v);
-    }
-    default: {
-      float v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
+    case 5120:
+      return normalized ? std::max(load<int8_t>(p) / 127.0f, -1.0f) : load<int8_t>(p);
+    case 5121:
+      return normalized ? load<uint8_t>(p) / 255.0f : load<uint8_t>(p);
+    case 5122:
+      return normalized ? std::max(load<int16_t>(p) / 32767.0f, -1.0f) : load<int16_t>(p);
+    case 5123:
+      return normalized ? load<uint16_t>(p) / 65535.0f : load<uint16_t>(p);
+    case 5125:
+      return load<uint32_t>(p);
+    default:
+      return load<float>(p);
   }
 }
 
