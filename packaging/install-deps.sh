@@ -11,8 +11,11 @@ build_pkgs=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   clang-format python3
-  nodejs npm  # the Khronos glTF-Validator in the tests (npm installs it into the build tree)
 )
+# nodejs and npm run the Khronos glTF-Validator in the tests (npm installs it into the build
+# tree). A nodejs from elsewhere (NodeSource) brings its own npm and conflicts with Debian's:
+# then neither is asked for.
+if ! command -v npm >/dev/null 2>&1; then build_pkgs+=(nodejs npm); fi
 runtime_pkgs=(xvfb xauth libgl1-mesa-dri mesa-utils-bin)
 
 pkgs=("${build_pkgs[@]}" "${runtime_pkgs[@]}")

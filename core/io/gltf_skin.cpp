@@ -91,8 +91,8 @@ void addSkinAttributes(GltfBuilder& gltf, const Rig& rig, const SourceMesh& mesh
   }
 }
 
-size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& poses, size_t times,
-                   json& samplers, json& channels) {
+size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& poses,
+                   const std::vector<float>& times, json& samplers, json& channels) {
   json& doc = gltf.doc();
   json nodes = json::array(), roots = json::array();
   for (size_t i = 0; i < rig.nodes.size(); ++i) {
@@ -121,6 +121,7 @@ size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& p
   doc["skins"] = json::array(
       {{{"joints", joints}, {"inverseBindMatrices", gltf.addFloats(ibm, "MAT4", false)}}});
 
+  long input = -1;  // the key times' accessor, made with the first channel
   for (size_t i = 0; i < rig.nodes.size(); ++i) {
     const Transform& rest = rig.nodes[i].restLocal;
     std::vector<float> t, r, s;
@@ -139,7 +140,8 @@ size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& p
       moveS = moveS || p.scale != rest.scale;
     }
     const auto channel = [&](const std::vector<float>& values, const char* type, const char* path) {
-      samplers.push_back({{"input", times},
+      if (input < 0) input = static_cast<long>(gltf.addFloats(times, "SCALAR", true));
+      samplers.push_back({{"input", input},
                           {"output", gltf.addFloats(values, type, false)},
                           {"interpolation", "LINEAR"}});
       channels.push_back(

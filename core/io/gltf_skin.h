@@ -39,9 +39,10 @@ void addSkinAttributes(GltfBuilder& gltf, const Rig& rig, const SourceMesh& mesh
 
 /// Adds the rig's nodes (rest TRS, children), the skin and the mesh node at the root (with
 /// `mesh`, and the skin), and a LINEAR sampler and channel for each node transform component
-/// that moves over `poses` (one per frame; keys at the `times` accessor). Returns the mesh
+/// that moves over `poses` (one per frame; keyed at `times`, seconds). Returns the mesh
 /// node's index.
-size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& poses, size_t times,
-                   nlohmann::json& samplers, nlohmann::json& channels);
+size_t addSkeleton(GltfBuilder& gltf, const Rig& rig, const std::vector<Pose>& poses,
+                   const std::vector<float>& times, nlohmann::json& samplers,
+                   nlohmann::json& channels);
 
 }  // namespace isoskin

@@ -167,8 +167,7 @@ void GltfWriter::commit() {
   json samplers = json::array(), channels = json::array();
   size_t meshNode = 0;
   if (f.corrector) {
-    meshNode =
-        addSkeleton(gltf, rig_, f.poses, gltf.addFloats(times, "SCALAR", true), samplers, channels);
+    meshNode = addSkeleton(gltf, rig_, f.poses, times, samplers, channels);
   } else {
     doc["nodes"] = json::array({{{"name", name}, {"mesh", 0}}});
     doc["scenes"] = json::array({{{"nodes", {0}}}});
