@@ -8,13 +8,16 @@ add_library(isoskin_core
   rig/assimp_clips.cpp
   rig/assimp_scene.cpp
   rig/default_rig.cpp
+  rig/gltf_file.cpp
   rig/gltf_preflight.cpp
+  rig/gltf_samplers.cpp
   rig/half_edge_mesh.cpp
   rig/pose.cpp
   rig/rest_mesh.cpp
   rig/rig.cpp
   rig/rig_import.cpp
   rig/rig_info.cpp
+  rig/source_surface_import.cpp
   rig/subdivide.cpp
   rig/transform.cpp
   rig/vertex_normals.cpp
@@ -46,9 +49,14 @@ add_library(isoskin_core
   quality/triangle_bvh.cpp
   io/atomic_file.cpp
   io/frame_range.cpp
+  io/frame_normals.cpp
   io/frame_sink.cpp
+  io/gltf_builder.cpp
+  io/gltf_skin.cpp
+  io/gltf_writer.cpp
   io/obj_sequence_writer.cpp
-  io/pc2_writer.cpp
+  io/point_cache_writer.cpp
+  io/cache_axes.cpp
 )
 add_library(isoskin::core ALIAS isoskin_core)
 target_include_directories(isoskin_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,6 +12,10 @@ build_pkgs=(
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   clang-format python3
 )
+# nodejs and npm run the Khronos glTF-Validator in the tests (npm installs it into the build
+# tree). A nodejs from elsewhere (NodeSource) brings its own npm and conflicts with Debian's:
+# then neither is asked for.
+if ! command -v npm >/dev/null 2>&1; then build_pkgs+=(nodejs npm); fi
 runtime_pkgs=(xvfb xauth libgl1-mesa-dri mesa-utils-bin)
 
 pkgs=("${build_pkgs[@]}" "${runtime_pkgs[@]}")

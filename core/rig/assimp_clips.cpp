@@ -5,6 +5,7 @@
 
 #include "assimp_scene.h"
 #include "isoskin/base/error.h"
+#include "isoskin/rig/gltf_samplers.h"
 
 namespace isoskin {
 namespace {
@@ -124,6 +125,7 @@ std::vector<AnimationClip> convertClips(const aiScene& scene, const Rig& rig,
     }
     clips.push_back(std::move(clip));
   }
+  if (isGltf(path)) applyGltfSamplers(path, rig, clips, report.warnings);  // modes, tangents
   return clips;
 }
 

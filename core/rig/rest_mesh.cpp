@@ -182,14 +182,7 @@ RestMesh buildRestMesh(const Rig& rig) {
 
   HalfEdgeTopology he = readHalfEdgeMesh(mesh.positions, mesh.triangles);
 
-  std::vector<glm::dvec3> sums;
-  vertexNormalSums(std::vector<glm::dvec3>(mesh.positions.begin(), mesh.positions.end()),
-                   mesh.triangles, sums);
-  mesh.normals.assign(n, glm::vec3(0.0f));
-  for (size_t i = 0; i < n; ++i) {
-    const double len = glm::length(sums[i]);
-    if (len > 0.0) mesh.normals[i] = glm::vec3(sums[i] / len);
-  }
+  mesh.normals = unitVertexNormals(mesh.positions, mesh.triangles);
 
   mesh.neighbours = oneRings(he, mesh.triangles, n);
   mesh.fan = std::move(he.fan);

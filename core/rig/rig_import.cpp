@@ -13,6 +13,7 @@
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/weights.h"
+#include "source_surface_import.h"
 
 // importRig's steps, in order: read the scene, pick the skinned meshes, place them in the model
 // frame, collect the joints (bind matrices, nodes, hierarchy), collect the meshes (vertices,
@@ -334,6 +335,7 @@ Rig importRig(const std::string& path, ImportReport& report) {
 
   size_t matched = 0;
   rig.clips = convertClips(scene, rig, path, report, matched);
+  importSourceSurface(scene, path, skinned, meshToModel, rig, report.warnings);  // for export
   weldAndBuildMesh(rig, report.warnings);
   validateRig(rig, path);
   return rig;

@@ -61,8 +61,14 @@ isoskin_cli_test(deform_bad_rotate 1 ARGS deform default --rotate knee=90,0,0 --
                  STDERR "no joint named 'knee'" NO_FILE ${tmp}/r.pc2)
 isoskin_cli_test(deform_unknown_clip 1 ARGS deform default --clip run --method lbs -o ${tmp}/c.pc2
                  STDERR "no clip 'run'" NO_FILE ${tmp}/c.pc2)
-isoskin_cli_test(deform_unknown_output 1 ARGS deform default --method lbs -o ${tmp}/out.fbx
-                 STDERR "unknown output kind")
+isoskin_cli_test(deform_unknown_output 2 ARGS deform default --method lbs -o ${tmp}/out.fbx
+                 STDERR "out.fbx' is not an output format: use .glb.*.gltf.*.pc2.*.mdd.*\\{frame\\}"
+                 NO_FILE ${tmp}/out.fbx)
+# MDD: 8-byte big-endian header, 61 times, 61 frames of 2594 vertices: 8 + 61 * 4 + 61 * 2594 * 12.
+isoskin_cli_test(deform_default_mdd 0 ARGS deform default --clip bend --method dqs -o ${tmp}/bend.mdd
+                 STDOUT "wrote 61 frames.*bend.mdd: 1899060 bytes" FILE_SIZE ${tmp}/bend.mdd:1899060)
+isoskin_cli_test(deform_bad_cache_axes 2 ARGS deform default --method lbs --cache-axes z -o ${tmp}/x.mdd
+                 STDERR "cache-axes")
 isoskin_cli_test(deform_missing_folder 1 ARGS deform default --method lbs -o ${tmp}/no/such/dir/x.pc2
                  STDERR "cannot create the output file")
 # Implicit skinning: fields baked first, then the correction; parameters from JSON, refused with
@@ -177,7 +183,8 @@ find_package(Python3 COMPONENTS Interpreter)
 set(reference_cases
   "fox/Fox.glb|0|7" "fox/Fox.glb|1|13" "fox/Fox.glb|2|7" "cesium_man/cesium_man.gltf|0|13"
   "mannequiny/mannequiny.glb|5|7" "quaternius_robot/robot.glb|5|13"
-  "simple_skin/simple_skin.gltf|0|7" "rigged_simple/rigged_simple.gltf|0|13")
+  "simple_skin/simple_skin.gltf|0|7" "rigged_simple/rigged_simple.gltf|0|13"
+  "mesh2motion_horse/horse-animations.glb|13|13" "mesh2motion_horse/horse-animations.glb|5|40")
 foreach(case IN LISTS reference_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 model)
@@ -194,4 +201,102 @@ foreach(case IN LISTS reference_cases)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_skin.py
                    --cli ${cli} --model ${models}/${model} --clip ${clip} --frame ${frame})
   set_tests_properties(${name} PROPERTIES LABELS cli)
+endforeach()
+
+# STEP and CUBICSPLINE samplers (read from the file: Assimp 5.2 drops the mode) against the same
+# reference, on a generated strip whose keys and tangents differ strongly, between keys.
+if(Python3_Interpreter_FOUND)
+  foreach(mode STEP CUBICSPLINE)
+    add_test(NAME cli.make_sampler_gltf.${mode}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_sampler_gltf.py
+                     --interpolation ${mode} -o ${tmp}/sampler_${mode}.gltf)
+    set_tests_properties(cli.make_sampler_gltf.${mode} PROPERTIES LABELS cli
+                         FIXTURES_SETUP sampler_${mode})
+    foreach(frame 4 11 22)
+      add_test(NAME cli.reference_lbs.sampler_${mode}.frame${frame}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_skin.py
+                       --cli ${cli} --model ${tmp}/sampler_${mode}.gltf --clip 0 --frame ${frame})
+      set_tests_properties(cli.reference_lbs.sampler_${mode}.frame${frame} PROPERTIES LABELS cli
+                           FIXTURES_REQUIRED sampler_${mode})
+    endforeach()
+  endforeach()
+endif()
+
+# glTF export: each export is played by the tests' own glTF evaluator (gltf_reference_export.py:
+# weights and joint animation, sparse morph targets, skinning) and compared with isoskin's
+# frames (1e-6 of the diagonal baked, 1e-4 skinned), then checked by the Khronos glTF-Validator
+# (0 errors, 0 warnings). The validator is installed into the build tree by npm on first use.
+find_program(NODE_EXECUTABLE NAMES node nodejs)
+find_program(NPM_EXECUTABLE npm)
+set(validator_dir ${CMAKE_BINARY_DIR}/tests/gltf_validator)
+add_test(NAME cli.gltf_validator_setup
+         COMMAND ${CMAKE_COMMAND} -DNPM=${NPM_EXECUTABLE} -DDIR=${validator_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/setup_gltf_validator.cmake)
+set_tests_properties(cli.gltf_validator_setup PROPERTIES LABELS cli FIXTURES_SETUP gltf_validator
+                     SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 400)
+set(export_cases
+  "arm|default|bend|0:60:10|glb" "cesium_man|cesium_man/cesium_man.gltf|0||gltf"
+  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:250:10|glb"
+  "no_clip|pab_generic_man/arnaud.fbx|||glb")
+foreach(case IN LISTS export_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 stem)
+  list(GET parts 1 model)
+  list(GET parts 2 clip)
+  list(GET parts 3 frames)
+  list(GET parts 4 ext)
+  if(NOT model STREQUAL "default")
+    set(model ${models}/${model})
+  endif()
+  set(frame_args)
+  if(frames)
+    set(frame_args --frames ${frames})
+  endif()
+  if(NOT clip STREQUAL "")
+    list(APPEND frame_args --clip ${clip})
+  endif()
+  foreach(mode baked skinned)
+    set(name ${stem}_${mode})
+    set(file ${tmp}/export_${name}.${ext})
+    if(mode STREQUAL "baked")
+      set(tolerance 1e-6)
+    else()
+      set(tolerance 1e-4)
+    endif()
+    if(NOT Python3_Interpreter_FOUND OR (NOT stem STREQUAL "arm" AND NOT IS_DIRECTORY "${models}"))
+      add_test(NAME cli.gltf_export.${name} COMMAND ${CMAKE_COMMAND} -E echo
+               "SKIPPED: python3 or the shared models folder absent")
+      set_tests_properties(cli.gltf_export.${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED" LABELS cli)
+      continue()
+    endif()
+    add_test(NAME cli.gltf_export.${name}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_reference_export.py
+                     --cli ${cli} --model ${model} ${frame_args} --method implicit
+                     --gltf ${mode} --ext ${ext} --tolerance ${tolerance} --keep ${file})
+    set_tests_properties(cli.gltf_export.${name} PROPERTIES LABELS cli FIXTURES_SETUP export_${name})
+    add_test(NAME cli.gltf_validator.${name}
+             COMMAND ${CMAKE_COMMAND} -DNODE=${NODE_EXECUTABLE} -DDIR=${validator_dir}
+                     -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js -DFILE=${file}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gltf_validator.cmake)
+    set_tests_properties(cli.gltf_validator.${name} PROPERTIES LABELS cli
+                         FIXTURES_REQUIRED "gltf_validator;export_${name}"
+                         SKIP_REGULAR_EXPRESSION "SKIPPED")
+  endforeach()
+endforeach()
+
+# Bad output: a model without a clip exports its one posed frame; an unwritable folder and a full
+# disk are clear errors (exit 1) that leave no file.
+isoskin_cli_test(deform_no_clip_glb 0 ARGS deform ${models}/pab_generic_man/arnaud.fbx --method dqs
+                 -o ${tmp}/arnaud.glb STDOUT "wrote 1 frames.*clip none.*arnaud.glb: [0-9]+ bytes.*1 morph targets"
+                 MODELS)
+isoskin_cli_test(deform_unwritable_folder 1 ARGS deform default --method lbs -o /proc/isoskin.glb
+                 STDERR "/proc/isoskin.glb: cannot create the output file" NO_FILE /proc/isoskin.glb)
+foreach(kind glb:baked gltf:skinned mdd:baked)
+  string(REPLACE ":" ";" k ${kind})
+  list(GET k 0 ext)
+  list(GET k 1 mode)
+  add_test(NAME cli.deform_full_disk_${ext}
+           COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DDIR=${tmp}/tiny_${ext} -DOUT=arm.${ext}
+                   "-DEXTRA=--gltf|${mode}" -P ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.cmake)
+  set_tests_properties(cli.deform_full_disk_${ext} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "SKIPPED")
 endforeach()

@@ -5,10 +5,12 @@ add_executable(isoskin_unit_tests
   base/params_test.cpp
   rig/animation_test.cpp
   rig/default_rig_test.cpp
+  rig/gltf_samplers_test.cpp
   rig/pose_test.cpp
   rig/rest_mesh_test.cpp
   rig/rig_import_bad_input_test.cpp
   rig/rig_import_test.cpp
+  rig/source_surface_test.cpp
   rig/subdivide_test.cpp
   rig/weights_test.cpp
   rig/weld_test.cpp
@@ -31,6 +33,7 @@ add_executable(isoskin_unit_tests
   quality/triangle_bvh_test.cpp
   io/frame_range_test.cpp
   io/frame_sink_test.cpp
+  io/gltf_writer_test.cpp
 )
 target_link_libraries(isoskin_unit_tests PRIVATE isoskin::core Eigen3::Eigen GTest::gtest GTest::gtest_main
                                                  TBB::tbb isoskin_warnings)

@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "isoskin/rig/animation.h"
+#include "isoskin/rig/source_surface.h"
 #include "isoskin/rig/transform.h"
 
 namespace isoskin {
@@ -80,6 +81,7 @@ struct Rig {
   /// with the welding by weldAndBuildMesh. Read it through restMeshOf(rig), which builds a new
   /// one where the rig was edited since.
   std::shared_ptr<const RestMesh> mesh;
+  SourceSurface surface;  // for export only: normals, UVs, materials (empty for rigs built in code)
 
   size_t vertexCount() const { return restPositions.size(); }
   /// Index of the joint with that name, or -1.

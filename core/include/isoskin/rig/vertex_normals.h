@@ -16,4 +16,9 @@ namespace isoskin {
 void vertexNormalSums(const std::vector<glm::dvec3>& positions,
                       const std::vector<glm::uvec3>& triangles, std::vector<glm::dvec3>& sums);
 
+/// vertexNormalSums normalised: unit area-weighted normals, (0, 0, 0) where the triangles
+/// cancel or there are none.
+std::vector<glm::vec3> unitVertexNormals(const std::vector<glm::vec3>& positions,
+                                         const std::vector<glm::uvec3>& triangles);
+
 }  // namespace isoskin
