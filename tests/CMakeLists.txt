@@ -1,4 +1,7 @@
 add_subdirectory(layout)
+if(ISOSKIN_QUALITY_TESTS)
+  add_subdirectory(quality)
+endif()
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(interop)

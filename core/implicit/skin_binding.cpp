@@ -98,7 +98,9 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
     const glm::dvec3 p(mesh.positions[w]);
     const GlobalSample own = b.bones[w].empty() ? GlobalSample{} : eval.evaluate(p, b.bones[w]);
     b.iso[w] = own.value;
-    b.home[w] = own.bone;
+    // Home: the bone that moves the skin most (a field that merely wins at rest, such as a
+    // shin's reaching down over the foot, says nothing about where the skin goes).
+    b.home[w] = bone >= 0 && ownsBone(b, w, static_cast<uint16_t>(bone)) ? bone : own.bone;
     rest.candidates(p, 0.0, candidates);
     double obstacle = 0.0;
     for (const uint16_t o : candidates)

@@ -2,14 +2,18 @@
 // measures every method: finite output, a bounded distance from LBS, and ahead of LBS on volume
 // and on new self-intersections averaged over the clip.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "isoskin/fields/fit_and_bake.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/quality/quality_metrics.h"
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig_import.h"
 #include "test_models.h"
 
@@ -72,6 +76,89 @@ INSTANTIATE_TEST_SUITE_P(
                       ModelClip{"fox", "fox/Fox.glb", "Run"},
                       ModelClip{"mannequiny", "mannequiny/mannequiny.glb", "run_root.001"}),
     [](const auto& p) { return std::string(p.param.name); });
+
+// A welded component bound to one bone that nothing presses on moves rigidly with that bone:
+// the robot's plates, over its punch, stay within 1e-5 of the diagonal of their bone's
+// skinning transform of the rest pose.
+TEST(ImplicitOnRigidParts, ComponentsBoundToOneBoneMoveRigidly) {
+  ISOSKIN_REQUIRE_MODELS();
+  ImportReport report;
+  const Rig rig = importRig(test::modelPath("quaternius_robot/robot.glb"), report);
+  const AnimationClip& clip = rig.clips[static_cast<size_t>(rig.findClip("Robot_Punch"))];
+  const ImplicitSkinningParams params;
+  ImplicitDeformer implicit(rig, fitAndBakeFields(rig, params), params);
+  const std::shared_ptr<const RestMesh> mesh = restMeshOf(rig);
+  // Per component: the joint carrying every one of its vertices with weight >= 0.999, or -1.
+  std::vector<int> joint(mesh->componentClosed.size(), -2);
+  std::vector<uint32_t> component(rig.vertexCount());
+  for (size_t t = 0; t < rig.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      component[rig.triangles[t][k]] = mesh->triangleComponent[t];
+  for (size_t v = 0; v < rig.vertexCount(); ++v) {
+    int j = -1;
+    for (uint32_t k = rig.weights.offsets[v]; k < rig.weights.offsets[v + 1]; ++k)
+      if (rig.weights.weights[k] >= 0.999f) j = static_cast<int>(rig.weights.joints[k]);
+    int& c = joint[component[v]];
+    c = c == -2 ? j : (c == j ? c : -1);
+  }
+  const double tolerance = 1e-5 * rig.boundingDiagonal();
+  size_t checked = 0, pressed = 0;
+  for (int f = 0; f / 30.0 <= clip.duration + 1e-6; f += 3) {
+    const Pose pose = clipPose(rig, clip, float(f / 30.0));
+    const std::vector<glm::mat4> skinning = skinningMatrices(rig, pose);
+    std::vector<glm::vec3> out;
+    implicit.deform(pose, out);
+    std::vector<bool> touched(joint.size(), false);  // a contact stop in the component
+    for (size_t v = 0; v < rig.vertexCount(); ++v)
+      if (implicit.lastCorrections()[v].stop == StopReason::Contact) touched[component[v]] = true;
+    for (size_t k = 0; k < joint.size(); ++k) {
+      if (joint[k] < 0) continue;
+      if (touched[k]) {
+        ++pressed;
+        continue;
+      }
+      ++checked;
+      double worst = 0.0;
+      for (size_t v = 0; v < rig.vertexCount(); ++v) {
+        if (component[v] != k) continue;
+        const glm::vec3 rigid(skinning[static_cast<size_t>(joint[k])] *
+                              glm::vec4(rig.restPositions[v], 1.0f));
+        worst = std::max(worst, double(glm::length(out[v] - rigid)));
+      }
+      EXPECT_LT(worst, tolerance) << "component " << k << " frame " << f;
+    }
+  }
+  std::printf("robot punch: %zu rigid component-frames checked, %zu pressed by another bone\n",
+              checked, pressed);
+  EXPECT_GT(checked, 100u);
+}
+
+// The confidence has no seams: across every welded edge of the male's body it changes by less
+// than half its range, so corrected and uncorrected skin meet smoothly; and it keeps a real
+// share of the correction on average.
+TEST(ImplicitOnModelsConfidence, SmoothAcrossEdges) {
+  ISOSKIN_REQUIRE_MODELS();
+  ImportReport report;
+  const Rig rig =
+      importRig(test::modelPath("quaternius_smooth_male/Smooth_Male_Casual.fbx"), report);
+  const ImplicitSkinningParams params;
+  const ImplicitDeformer implicit(rig, fitAndBakeFields(rig, params), params);
+  const std::vector<float>& c = implicit.binding().confidence;
+  float jump = 0.0f;
+  for (const glm::uvec2& e : restMeshOf(rig)->edges)
+    jump = std::max(jump, std::abs(c[e.x] - c[e.y]));
+  double mean = 0.0;
+  size_t none = 0;
+  for (float x : c) {
+    mean += x;
+    none += x == 0.0f ? 1 : 0;
+  }
+  mean /= double(c.size());
+  std::printf("male: largest confidence step across an edge %.3f; mean %.3f; %zu of %zu at 0\n",
+              jump, mean, none, c.size());
+  EXPECT_LT(jump, 0.5f);
+  EXPECT_GT(mean, 0.3);
+}
 
 }  // namespace
 }  // namespace isoskin

@@ -42,7 +42,9 @@ struct SkinBinding {
   std::vector<std::vector<uint16_t>> bones;  ///< per vertex: own bones, sorted; may be empty
   std::vector<double> iso;                   ///< per vertex: rest iso value of the own bones
   std::vector<double> excess;                ///< per vertex: rest excess of the obstacles
-  std::vector<int> home;          ///< per vertex: the own bone whose field wins at rest, or -1
+  /// Per vertex: the bone of its dominant influence when it has a field, else the own bone
+  /// whose field wins at rest, or -1 without own bones.
+  std::vector<int> home;
   std::vector<double> radius;     ///< per vertex: r of its dominant bone's field (model units)
   std::vector<float> confidence;  ///< per vertex, in [0, 1]
 

@@ -1,0 +1,13 @@
+# The real-characters quality table as tests (label `quality`): one test per clip, asserting
+# the implicit method's targets against LBS, DQS and Delta Mush (quality_table.py says which).
+# Registered with -DISOSKIN_QUALITY_TESTS=ON (they fail while a target is missed, so the default
+# run leaves them out); then `ctest --preset release -L quality`. To print the whole table:
+# `python3 tests/quality/quality_table.py build/release/app/isoskin-cli MODELS_DIR --jobs 2`.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep
+        cesium_man_walk fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
+  add_test(NAME quality.${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.py
+                   $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case})
+  set_tests_properties(quality.${case} PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED")
+endforeach()
