@@ -1,5 +1,5 @@
-# Runs the QtTest binary EXE with its settings in WORK (not the user's), under `xvfb-run -a`
-# when there is no display.
+# Runs the QtTest binary EXE with its settings in WORK (not the user's), on an Xvfb of its own
+# when there is no display (with_display.sh).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(ENV{XDG_CONFIG_HOME} ${WORK}/config)
