@@ -15,6 +15,14 @@ add_executable(isoskin-cli
 target_link_libraries(isoskin-cli PRIVATE isoskin::core isoskin::ui CLI11::CLI11 isoskin_warnings)
 install(TARGETS isoskin-cli RUNTIME DESTINATION bin)
 
+# The import sandbox's worker (isoskin/rig/import_sandbox.h), beside the programs that start it.
+add_executable(isoskin-import import_worker/main.cpp)
+target_link_libraries(isoskin-import PRIVATE isoskin::core isoskin_warnings)
+include(GNUInstallDirs)
+install(TARGETS isoskin-import RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/isoskin)
+add_dependencies(isoskin-cli isoskin-import)
+
 if(ISOSKIN_BUILD_GUI)
   add_subdirectory(gui)
+  add_dependencies(isoskin isoskin-import)
 endif()

@@ -4,10 +4,13 @@ add_library(isoskin_core
   rig/animation.cpp
   rig/default_rig.cpp
   rig/gltf_preflight.cpp
+  rig/import_sandbox.cpp
+  rig/import_worker.cpp
   rig/pose.cpp
   rig/rig.cpp
   rig/rig_import.cpp
   rig/rig_info.cpp
+  rig/rig_serial.cpp
   rig/subdivide.cpp
   rig/transform.cpp
   rig/vertex_normals.cpp
@@ -48,3 +51,6 @@ target_link_libraries(isoskin_core
 # `#pragma omp simd` in the hot loops (HRBF evaluation) vectorises reductions without
 # -ffast-math and without the OpenMP runtime.
 target_compile_options(isoskin_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fopenmp-simd>)
+# Where loadRigIsolated finds the import worker when it is not beside the program (tests).
+set_property(SOURCE rig/import_sandbox.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             ISOSKIN_IMPORT_WORKER_BUILD_PATH="${PROJECT_BINARY_DIR}/app/isoskin-import")

@@ -8,6 +8,7 @@
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/io/frame_range.h"
 #include "isoskin/rig/rig_import.h"
+#include "progress_line.h"
 
 namespace isoskin::cli {
 
@@ -37,10 +38,41 @@ void printWarnings(const std::vector<std::string>& warnings) {
     std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-Rig loadModel(const std::string& model, const std::vector<std::string>& anims) {
-  ImportReport report;
-  Rig rig = loadRig(model, anims, report);
-  printWarnings(report.warnings);
+namespace {
+ImportLimits gImportLimits;
+}
+
+void addImportLimitOptions(CLI::App& app) {
+  // Subcommands made after this pass options they do not know up to the app.
+  app.fallthrough();
+  app.add_option_function<double>(
+         "--import-memory",
+         [](double mib) { gImportLimits.memoryBytes = static_cast<uint64_t>(mib * 1048576.0); },
+         "Memory a model import may take, MiB (default: 4096, or half the RAM when less)")
+      ->check(CLI::Range(16.0, 1048576.0));
+  app.add_option_function<double>(
+         "--import-seconds",
+         [](double s) {
+           gImportLimits.cpuSeconds = s;
+           gImportLimits.wallSeconds = 1.5 * s;
+         },
+         "CPU seconds a model import may take (wall clock: 1.5 times that; default 120)")
+      ->check(CLI::Range(1.0, 86400.0));
+}
+
+const ImportLimits& importLimits() {
+  return gImportLimits;
+}
+
+Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
+              ImportReport* report) {
+  ImportReport local;
+  ImportReport& r = report != nullptr ? *report : local;
+  ProgressLine progress;
+  progress.start("import");
+  Rig rig = loadRigIsolated(model, anims, r, gImportLimits, progress);
+  progress.end();
+  if (report == nullptr) printWarnings(r.warnings);
   return rig;
 }
 

@@ -12,6 +12,7 @@
 #include "isoskin/base/progress.h"
 #include "isoskin/fields/bone_field.h"
 #include "isoskin/rig/animation.h"
+#include "isoskin/rig/import_sandbox.h"
 #include "isoskin/rig/rig.h"
 
 namespace isoskin::cli {
@@ -31,8 +32,14 @@ void addClipOptions(CLI::App* cmd, ClipOptions& o);
 /// One "warning: ..." line on stderr per entry.
 void printWarnings(const std::vector<std::string>& warnings);
 
-/// loadRig, printing the import's warnings.
-Rig loadModel(const std::string& model, const std::vector<std::string>& anims);
+/// --import-memory MiB and --import-seconds S, options of the app itself (so every command takes
+/// them, before or after its name): the limits of the import worker (import_sandbox.h).
+void addImportLimitOptions(CLI::App& app);
+const ImportLimits& importLimits();
+
+/// loadRigIsolated under importLimits(), printing the import's warnings; Ctrl-C stops it.
+Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
+              ImportReport* report = nullptr);
 
 /// The clip `name` (--clip) of `rig`, or nullptr when `name` is empty.
 const AnimationClip* findClipOption(const Rig& rig, const std::string& name);

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_inputs.h"
 #include "commands.h"
-#include "isoskin/rig/rig_import.h"
 #include "isoskin/rig/rig_info.h"
 
 namespace isoskin::cli {
@@ -26,7 +26,7 @@ Command addInfoCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON instead of text");
   return [o]() {
     ImportReport report;
-    const Rig rig = loadRig(o->model, o->anims, report);
+    const Rig rig = loadModel(o->model, o->anims, &report);
     const std::string text =
         o->json ? rigInfoJson(rig, report).dump(2) + "\n" : rigInfoText(rig, report);
     std::fputs(text.c_str(), stdout);

@@ -1,17 +1,21 @@
 // isoskin-cli: the engine, headless. Parses arguments, runs one subcommand, maps errors to
-// exit codes (0 success, 1 input or processing error, 2 usage error).
+// exit codes (0 success, 1 input or processing error, 2 usage error, 128 + the signal when
+// Ctrl-C or SIGTERM stopped it).
 
 #include <cstdio>
 #include <exception>
 
+#include "cli_inputs.h"
 #include "commands.h"
 #include "isoskin/base/error.h"
+#include "progress_line.h"
 
 int main(int argc, char** argv) {
   using namespace isoskin::cli;
   CLI::App app{"isoskin-cli: implicit skinning of rigged characters, headless"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "isoskin-cli 0.1.0");
+  addImportLimitOptions(app);
   const Command info = addInfoCommand(app);
   const Command deform = addDeformCommand(app);
   const Command bake = addBakeCommand(app);
@@ -36,7 +40,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("plot")) return plot();
   } catch (const isoskin::Cancelled&) {
-    return kInputError;
+    const int sig = ProgressLine::interruptedBy();
+    return sig != 0 ? 128 + sig : kInputError;
   } catch (const isoskin::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kInputError;

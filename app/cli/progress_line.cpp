@@ -10,20 +10,25 @@ namespace {
 
 volatile std::sig_atomic_t gInterrupted = 0;
 
-extern "C" void onInterrupt(int) {
-  gInterrupted = 1;
+extern "C" void onInterrupt(int sig) {
+  gInterrupted = sig;
 }
 
 }  // namespace
 
+// Progress lines may nest (an import inside a command's run): each puts back what it found.
 ProgressLine::ProgressLine() : tty_(isatty(STDERR_FILENO) != 0) {
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
+  previousInt_ = std::signal(SIGINT, onInterrupt);
+  previousTerm_ = std::signal(SIGTERM, onInterrupt);
 }
 
 ProgressLine::~ProgressLine() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, previousInt_);
+  std::signal(SIGTERM, previousTerm_);
+}
+
+int ProgressLine::interruptedBy() {
+  return gInterrupted;
 }
 
 void ProgressLine::start(const char* name) {

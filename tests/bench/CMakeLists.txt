@@ -6,3 +6,8 @@ target_compile_definitions(isoskin_bench PRIVATE ISOSKIN_MODELS_DIR="${ISOSKIN_M
 add_executable(isoskin_fields_bench fields_bench.cpp)
 target_link_libraries(isoskin_fields_bench PRIVATE isoskin::core benchmark::benchmark isoskin_warnings)
 target_compile_definitions(isoskin_fields_bench PRIVATE ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")
+
+add_executable(isoskin_import_bench import_bench.cpp)
+target_link_libraries(isoskin_import_bench PRIVATE isoskin::core benchmark::benchmark isoskin_warnings)
+target_compile_definitions(isoskin_import_bench PRIVATE ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")
+add_dependencies(isoskin_import_bench isoskin-import)

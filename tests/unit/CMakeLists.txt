@@ -5,9 +5,11 @@ add_executable(isoskin_unit_tests
   base/params_test.cpp
   rig/animation_test.cpp
   rig/default_rig_test.cpp
+  rig/import_sandbox_test.cpp
   rig/pose_test.cpp
   rig/rig_import_bad_input_test.cpp
   rig/rig_import_test.cpp
+  rig/rig_serial_test.cpp
   rig/subdivide_test.cpp
   rig/weights_test.cpp
   rig/weld_test.cpp
@@ -35,4 +37,6 @@ target_link_libraries(isoskin_unit_tests PRIVATE isoskin::core Eigen3::Eigen GTe
 target_include_directories(isoskin_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(isoskin_unit_tests PRIVATE
   ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")
+# The import sandbox's tests start the worker from the build tree.
+add_dependencies(isoskin_unit_tests isoskin-import)
 gtest_discover_tests(isoskin_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
