@@ -5,6 +5,7 @@ add_executable(isoskin_unit_tests
   base/params_test.cpp
   rig/animation_test.cpp
   rig/default_rig_test.cpp
+  rig/gltf_preflight_test.cpp
   rig/import_sandbox_test.cpp
   rig/pose_test.cpp
   rig/rig_import_bad_input_test.cpp
