@@ -109,7 +109,7 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   const std::vector<std::string> bones = dominantNames(rig);
   const double diagonal = rig.boundingDiagonal();
   AtomicFile file(path);
-  std::ofstream& out = file.stream();
+  std::ostream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
          "magnitude,relative,iterations,stop,residual\n";
   char row[512];

@@ -29,8 +29,9 @@ void ObjSequenceWriter::begin(size_t vertexCount, const std::vector<int>& frames
 }
 
 void ObjSequenceWriter::write(int frame, const std::vector<glm::vec3>& positions) {
-  AtomicFile file(fileName(pattern_, frame, width_));
-  std::ofstream& out = file.stream();
+  files_.push_back(std::make_unique<AtomicFile>(fileName(pattern_, frame, width_)));
+  AtomicFile& file = *files_.back();
+  std::ostream& out = file.stream();
   out << "# isoskin frame " << frame << " of " << (rig_.name.empty() ? "rig" : rig_.name) << "\n";
   char line[96];
   for (const glm::vec3& p : positions) {
@@ -47,7 +48,13 @@ void ObjSequenceWriter::write(int frame, const std::vector<glm::vec3>& positions
       out.write(line, n);
     }
   }
-  file.commit();
+  file.finish();
+}
+
+void ObjSequenceWriter::commit() {
+  if (files_.size() != frames_.size()) throw InputError(pattern_, "not every frame was written");
+  for (const std::unique_ptr<AtomicFile>& f : files_)
+    f->commit();
 }
 
 std::string ObjSequenceWriter::describe() const {

@@ -11,7 +11,7 @@ namespace {
 static_assert(sizeof(float) == 4, "PC2 stores float32");
 
 template <class T>
-void putLE(std::ofstream& out, T value) {
+void putLE(std::ostream& out, T value) {
   static_assert(sizeof(T) == 4, "PC2 fields are 4 bytes");
   unsigned char b[4];
   uint32_t u;
@@ -28,7 +28,7 @@ void Pc2Writer::begin(size_t vertexCount, const std::vector<int>& frames, double
   file_ = std::make_unique<AtomicFile>(path_);
   vertexCount_ = vertexCount;
   expected_ = frames.size();
-  std::ofstream& out = file_->stream();
+  std::ostream& out = file_->stream();
   out.write("POINTCACHE2\0", 12);
   putLE(out, int32_t{1});
   putLE(out, static_cast<int32_t>(vertexCount));
@@ -39,7 +39,7 @@ void Pc2Writer::begin(size_t vertexCount, const std::vector<int>& frames, double
 
 void Pc2Writer::write(int /*frame*/, const std::vector<glm::vec3>& positions) {
   if (positions.size() != vertexCount_) throw InputError(path_, "frame has the wrong vertex count");
-  std::ofstream& out = file_->stream();
+  std::ostream& out = file_->stream();
   for (const glm::vec3& p : positions) {
     putLE(out, p.x);
     putLE(out, p.y);

@@ -195,3 +195,9 @@ foreach(case IN LISTS reference_cases)
                    --cli ${cli} --model ${models}/${model} --clip ${clip} --frame ${frame})
   set_tests_properties(${name} PROPERTIES LABELS cli)
 endforeach()
+
+# Writers under failure (a read-only folder, a full disk, Ctrl-C, a device as output): exit 1
+# or 130, the reason named, nothing left behind, for PC2 and OBJ frames.
+add_test(NAME cli.writer_failures
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/writer_failures.sh ${cli} ${tmp}/writers)
+set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
