@@ -3,6 +3,15 @@
 
 #include "isoskin/rig/import_sandbox.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+// In the asan preset: a segfault or abort in the importer is a finding of the sandbox, not of
+// the sanitizer, so the worker dies of the signal as in a normal build and the caller reports
+// it the same way.
+extern "C" const char* __asan_default_options() {
+  return "handle_segv=0:handle_sigbus=0:handle_abort=0";
+}
+#endif
+
 int main(int argc, char** argv) {
   return isoskin::importWorkerMain(argc, argv);
 }

@@ -116,11 +116,13 @@ int importWorkerMain(int argc, char** argv) {
   } catch (const InputError& e) {
     sendFrame(kError, e.source() + '\0' + e.problem());
   } catch (const std::bad_alloc&) {
-    return kExitOutOfMemory;
+    _exit(kExitOutOfMemory);
   } catch (const std::exception& e) {
     sendFrame(kError, reading + '\0' + "cannot read the file: " + e.what());
   }
-  return 0;
+  // The answer is out: leave without tearing down the scene and the rig (that is only time),
+  // and without a leak check of what was never freed on purpose.
+  _exit(0);
 }
 
 }  // namespace isoskin

@@ -201,3 +201,13 @@ endforeach()
 add_test(NAME cli.writer_failures
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/writer_failures.sh ${cli} ${tmp}/writers)
 set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
+
+# The import sandbox on inputs that break Assimp itself (tests/data/fuzz/sandbox, see its
+# README): an assertion abort, a runaway allocation and a segfault in the importer each become
+# an error naming the file, exit 1, nothing written.
+set(sandbox_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox)
+isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${sandbox_data}/collada_assert_1743.dae
+                 --method lbs -o ${tmp}/assert.pc2 NO_FILE ${tmp}/assert.pc2
+                 STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
+isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
+isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")

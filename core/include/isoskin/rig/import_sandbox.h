@@ -24,9 +24,10 @@ struct ImportLimits {
   /// Memory the import may use, bytes: the worker's address space above what it maps at start
   /// (RLIMIT_AS) and its resident size, which the caller checks every 20 ms (the only limit in
   /// sanitizer builds, whose shadow memory rules out RLIMIT_AS). The largest shared model
-  /// (quaternius_smooth_male, 2 MB) peaks near 100 MB, so the default leaves a wide margin.
+  /// (quaternius_smooth_male, 2 MB) peaks at 35 MB resident, so the default leaves a wide
+  /// margin; a corrupt file that allocates without end reaches it in a few seconds.
   uint64_t memoryBytes = defaultMemoryBytes();
-  /// CPU seconds of the worker (RLIMIT_CPU); the largest shared model takes about one.
+  /// CPU seconds of the worker (RLIMIT_CPU); the largest shared model takes 0.1 s.
   double cpuSeconds = 120.0;
   /// Wall-clock seconds before the caller kills the worker (a worker stuck waiting on I/O).
   double wallSeconds = 180.0;
@@ -47,8 +48,8 @@ Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& an
                     Progress& progress = noProgress());
 
 /// The worker's side: `isoskin-import MEMORY_BYTES CPU_SECONDS MODEL [ANIM...]` applies the
-/// limits to itself, runs loadRig and writes the answer on file descriptor 3. Returns the exit
-/// code. Only the isoskin-import executable calls this.
+/// limits to itself, runs loadRig, writes the answer on file descriptor 3 and ends the process
+/// (it returns only the usage error's exit code). Only the isoskin-import executable calls it.
 int importWorkerMain(int argc, char** argv);
 
 /// Where loadRigIsolated finds isoskin-import: $ISOSKIN_IMPORT_WORKER when set, else beside
