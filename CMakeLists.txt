@@ -14,6 +14,7 @@ option(ISOSKIN_BUILD_TESTS "Build unit, CLI and benchmark tests" ON)
 option(ISOSKIN_WERROR "Treat compiler warnings as errors" OFF)
 option(ISOSKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISOSKIN_BUILD_GUI "Build the Qt rig inspector (isoskin) and its QtTest tests" ON)
+option(ISOSKIN_FUZZ "Build the libFuzzer harnesses (fuzz/; clang only)" OFF)
 set(ISOSKIN_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/data/models"
     CACHE PATH "Folder of the shared rigged test models (tests skip when it is absent)")
 
@@ -46,6 +47,9 @@ add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
 
+if(ISOSKIN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(ISOSKIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

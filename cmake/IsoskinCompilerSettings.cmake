@@ -17,3 +17,15 @@ if(ISOSKIN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# libFuzzer harnesses (fuzz/): every target gets the sanitizers and coverage, the harnesses link
+# libFuzzer's main (-fsanitize=fuzzer, in fuzz/CMakeLists.txt).
+if(ISOSKIN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISOSKIN_FUZZ needs clang (the fuzz preset uses clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined
+                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/packaging/sanitizers/ubsan_ignorelist.txt)
+  add_link_options(-fsanitize=address,undefined)
+endif()

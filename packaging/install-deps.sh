@@ -11,6 +11,7 @@ build_pkgs=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   clang-format python3
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 runtime_pkgs=(xvfb xauth libgl1-mesa-dri mesa-utils-bin)
 

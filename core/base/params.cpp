@@ -237,7 +237,7 @@ ImplicitSkinningParams paramsFromJson(const std::string& text, const std::string
   json in;
   try {
     in = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(source, std::string("not valid JSON: ") + e.what());
   }
   rejectUnknownKeys(in, source);

@@ -155,6 +155,8 @@ BakedFields loadFields(const std::string& path) {
     file.close();
   } catch (const openvdb::Exception& e) {
     throw InputError(path, std::string("not a readable OpenVDB file (truncated?): ") + e.what());
+  } catch (const std::bad_alloc&) {  // OpenVDB allocates the sizes the file declares
+    throw InputError(path, "not a readable OpenVDB file (it declares impossible sizes)");
   }
   const auto params = fileMeta->getMetadata<openvdb::StringMetadata>("isoskin_params");
   if (!params) throw InputError(path, "not an isoskin fields file (no isoskin_params metadata)");
