@@ -75,10 +75,12 @@ def main():
         lines = ddmin(data.splitlines(keepends=True), lambda p: fails(b"".join(p)))
         data = b"".join(lines)
         print("by lines: %d bytes after %d runs" % (len(data), runs[0]))
-    if len(data) < 200000:
-        chunks = [data[i:i + 64] for i in range(0, len(data), 64)]
+    for size in (4096, 512, 64):
+        if len(data) > 2000 * size:
+            continue
+        chunks = [data[i:i + size] for i in range(0, len(data), size)]
         data = b"".join(ddmin(chunks, lambda p: fails(b"".join(p))))
-        print("by 64-byte chunks: %d bytes after %d runs" % (len(data), runs[0]))
+        print("by %d-byte chunks: %d bytes after %d runs" % (size, len(data), runs[0]))
     with open(a.output, "wb") as f:
         f.write(data)
     got, d = run_worker(a.worker, a.output, a.memory_mb, a.seconds)

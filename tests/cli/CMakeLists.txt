@@ -211,3 +211,11 @@ isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${sandbox_data}/collada_as
                  STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
 isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
 isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")
+# Fuzz findings in isoskin's own loaders, fixed (tests/data/fuzz/README.md).
+set(fuzz_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz)
+isoskin_cli_test(fuzz_params_number_out_of_range 1 ARGS bake default
+                 --params ${fuzz_data}/params/number_out_of_range.json -o ${tmp}/nr.vdb NO_FILE ${tmp}/nr.vdb
+                 STDERR "number_out_of_range.json: not valid JSON: .*number overflow parsing '1e999'")
+isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
+                 --fields ${fuzz_data}/fields/impossible_blosc_size.vdb
+                 STDERR "impossible_blosc_size.vdb: not a readable OpenVDB file \\(it declares impossible sizes\\)")
