@@ -219,3 +219,6 @@ isoskin_cli_test(fuzz_params_number_out_of_range 1 ARGS bake default
 isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
                  --fields ${fuzz_data}/fields/impossible_blosc_size.vdb
                  STDERR "impossible_blosc_size.vdb: not a readable OpenVDB file \\(it declares impossible sizes\\)")
+isoskin_cli_test(sandbox_collada_runaway 1 ARGS info ${sandbox_data}/collada_runaway_allocation.dae
+                 --import-memory 256
+                 STDERR "collada_runaway_allocation.dae: reading it needs more memory than the import limit of 256 MiB")

@@ -12,6 +12,7 @@
 
 #include "isoskin/base/error.h"
 #include "isoskin/rig/gltf_preflight.h"
+#include "scratch_dir.h"
 #include "synthetic_gltf.h"
 
 namespace isoskin {
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / "isoskin_gltf_preflight";
+  const fs::path d = test::scratchDir("isoskin_gltf_preflight");
   fs::create_directories(d / "model");
   return d;
 }

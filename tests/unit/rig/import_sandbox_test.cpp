@@ -13,6 +13,8 @@
 #include "isoskin/base/error.h"
 #include "isoskin/rig/import_sandbox.h"
 #include "isoskin/rig/rig_import.h"
+#include "rig_compare.h"
+#include "scratch_dir.h"
 #include "test_models.h"
 
 namespace isoskin {
@@ -21,29 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / "isoskin_import_sandbox";
-  fs::create_directories(d);
-  return d;
-}
-
-void expectSameRig(const Rig& a, const Rig& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.restPositions, b.restPositions);
-  EXPECT_EQ(a.triangles, b.triangles);
-  ASSERT_EQ(a.joints.size(), b.joints.size());
-  for (size_t j = 0; j < a.joints.size(); ++j) {
-    EXPECT_EQ(a.joints[j].name, b.joints[j].name);
-    EXPECT_EQ(a.joints[j].inverseBind, b.joints[j].inverseBind);
-  }
-  EXPECT_EQ(a.nodes.size(), b.nodes.size());
-  EXPECT_EQ(a.weights.offsets, b.weights.offsets);
-  EXPECT_EQ(a.weights.weights, b.weights.weights);
-  ASSERT_EQ(a.clips.size(), b.clips.size());
-  for (size_t c = 0; c < a.clips.size(); ++c) {
-    EXPECT_EQ(a.clips[c].name, b.clips[c].name);
-    EXPECT_EQ(a.clips[c].channels.size(), b.clips[c].channels.size());
-  }
-  EXPECT_EQ(a.welding.toWelded, b.welding.toWelded);
+  return test::scratchDir("isoskin_import_sandbox");
 }
 
 TEST(ImportSandbox, WorkerIsFound) {
@@ -58,7 +38,7 @@ TEST(ImportSandbox, SameRigAsInProcess) {
   const Rig a = loadRig(model, anims, direct);
   isolated.warnings.push_back("kept");
   const Rig b = loadRigIsolated(model, anims, isolated);
-  expectSameRig(a, b);
+  test::expectSameRig(a, b);
   ASSERT_EQ(isolated.warnings.size(), direct.warnings.size() + 1);
   EXPECT_EQ(isolated.warnings.front(), "kept");
   EXPECT_EQ(isolated.renormalisedVertices, direct.renormalisedVertices);

@@ -10,6 +10,7 @@
 
 #include "isoskin/base/error.h"
 #include "isoskin/rig/rig_import.h"
+#include "scratch_dir.h"
 #include "synthetic_gltf.h"
 #include "test_models.h"
 
@@ -19,9 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / "isoskin_bad_input";
-  fs::create_directories(d);
-  return d;
+  return test::scratchDir("isoskin_bad_input");
 }
 
 /// Imports `path` and returns the error message; fails the test when no InputError comes.

@@ -8,6 +8,7 @@
 #include "isoskin/base/error.h"
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/rig_serial.h"
+#include "rig_compare.h"
 
 namespace isoskin {
 namespace {
@@ -35,49 +36,8 @@ TEST(RigSerial, RoundTripIsExact) {
   Rig back;
   ImportReport backReport;
   decodeImport(bytes, "arm", back, backReport);
-  EXPECT_EQ(back.name, rig.name);
-  EXPECT_EQ(back.sourcePath, rig.sourcePath);
-  EXPECT_EQ(back.restPositions, rig.restPositions);
-  EXPECT_EQ(back.triangles, rig.triangles);
-  ASSERT_EQ(back.nodes.size(), rig.nodes.size());
-  for (size_t i = 0; i < rig.nodes.size(); ++i) {
-    EXPECT_EQ(back.nodes[i].name, rig.nodes[i].name);
-    EXPECT_EQ(back.nodes[i].parent, rig.nodes[i].parent);
-    EXPECT_EQ(back.nodes[i].restLocal.matrix(), rig.nodes[i].restLocal.matrix());
-  }
-  ASSERT_EQ(back.joints.size(), rig.joints.size());
-  for (size_t j = 0; j < rig.joints.size(); ++j) {
-    EXPECT_EQ(back.joints[j].name, rig.joints[j].name);
-    EXPECT_EQ(back.joints[j].node, rig.joints[j].node);
-    EXPECT_EQ(back.joints[j].parent, rig.joints[j].parent);
-    EXPECT_EQ(back.joints[j].inverseBind, rig.joints[j].inverseBind);
-  }
-  EXPECT_EQ(back.weights.offsets, rig.weights.offsets);
-  EXPECT_EQ(back.weights.joints, rig.weights.joints);
-  EXPECT_EQ(back.weights.weights, rig.weights.weights);
-  ASSERT_EQ(back.clips.size(), rig.clips.size());
   ASSERT_FALSE(rig.clips.empty());
-  for (size_t c = 0; c < rig.clips.size(); ++c) {
-    EXPECT_EQ(back.clips[c].name, rig.clips[c].name);
-    EXPECT_EQ(back.clips[c].duration, rig.clips[c].duration);
-    ASSERT_EQ(back.clips[c].channels.size(), rig.clips[c].channels.size());
-    for (size_t k = 0; k < rig.clips[c].channels.size(); ++k) {
-      const NodeChannel& a = rig.clips[c].channels[k];
-      const NodeChannel& b = back.clips[c].channels[k];
-      EXPECT_EQ(b.node, a.node);
-      EXPECT_EQ(b.translation.times, a.translation.times);
-      EXPECT_EQ(b.translation.values, a.translation.values);
-      EXPECT_EQ(b.rotation.times, a.rotation.times);
-      EXPECT_EQ(b.rotation.values, a.rotation.values);
-      EXPECT_EQ(b.scale.values, a.scale.values);
-    }
-  }
-  ASSERT_EQ(back.meshes.size(), rig.meshes.size());
-  EXPECT_EQ(back.meshes.back().name, "second");
-  EXPECT_EQ(back.meshes.back().firstVertex, 10u);
-  EXPECT_EQ(back.meshes.back().triangleCount, 1u);
-  EXPECT_EQ(back.welding.toWelded, rig.welding.toWelded);
-  EXPECT_EQ(back.welding.weldedCount, rig.welding.weldedCount);
+  test::expectSameRig(rig, back);
 
   EXPECT_EQ(backReport.warnings, report.warnings);
   EXPECT_EQ(backReport.renormalisedVertices, 7u);
