@@ -70,7 +70,13 @@ Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
   ImportReport& r = report != nullptr ? *report : local;
   ProgressLine progress;
   progress.start("import");
-  Rig rig = loadRigIsolated(model, anims, r, gImportLimits, progress);
+  Rig rig;
+  try {
+    rig = loadRigIsolated(model, anims, r, gImportLimits, progress);
+  } catch (const Cancelled&) {
+    progress.end();  // says it was interrupted
+    throw;
+  }
   progress.end();
   if (report == nullptr) printWarnings(r.warnings);
   return rig;
