@@ -12,12 +12,15 @@ add_library(isoskin_core
   rig/gltf_preflight.cpp
   rig/gltf_samplers.cpp
   rig/half_edge_mesh.cpp
+  rig/import_sandbox.cpp
+  rig/import_worker.cpp
   rig/pose.cpp
   rig/rest_mesh.cpp
   rig/rig.cpp
   rig/rig_import.cpp
   rig/rig_info.cpp
   rig/source_surface_import.cpp
+  rig/rig_serial.cpp
   rig/subdivide.cpp
   rig/transform.cpp
   rig/vertex_normals.cpp
@@ -70,3 +73,6 @@ target_compile_options(isoskin_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fope
 # std::vector and warns maybe-uninitialized there: a false positive in the library's headers.
 set_source_files_properties(rig/half_edge_mesh.cpp PROPERTIES
   COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+# Where loadRigIsolated finds the import worker when it is not beside the program (tests).
+set_property(SOURCE rig/import_sandbox.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             ISOSKIN_IMPORT_WORKER_BUILD_PATH="${PROJECT_BINARY_DIR}/app/isoskin-import")

@@ -143,7 +143,7 @@ uint64_t GltfBuilder::write(AtomicFile& file, bool glb) const {
   if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + base64(bin_);
   if (!bin_.empty()) doc["buffers"] = json::array({buffer});
   std::string text = doc.dump();
-  std::ofstream& out = file.stream();
+  std::ostream& out = file.stream();
   uint64_t size = 0;
   if (glb) {
     while (text.size() % 4 != 0)

@@ -300,3 +300,29 @@ foreach(kind glb:baked gltf:skinned mdd:baked)
                    "-DEXTRA=--gltf|${mode}" -P ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.cmake)
   set_tests_properties(cli.deform_full_disk_${ext} PROPERTIES LABELS cli SKIP_REGULAR_EXPRESSION "SKIPPED")
 endforeach()
+# Writers under failure (a read-only folder, a full disk, Ctrl-C, a device as output): exit 1
+# or 130, the reason named, nothing left behind, for PC2 and OBJ frames.
+add_test(NAME cli.writer_failures
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/writer_failures.sh ${cli} ${tmp}/writers)
+set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
+
+# The import sandbox on inputs that break Assimp itself (tests/data/fuzz/sandbox, see its
+# README): an assertion abort, a runaway allocation and a segfault in the importer each become
+# an error naming the file, exit 1, nothing written.
+set(sandbox_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox)
+isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${sandbox_data}/collada_assert_1743.dae
+                 --method lbs -o ${tmp}/assert.pc2 NO_FILE ${tmp}/assert.pc2
+                 STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
+isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
+isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")
+# Fuzz findings in isoskin's own loaders, fixed (tests/data/fuzz/README.md).
+set(fuzz_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz)
+isoskin_cli_test(fuzz_params_number_out_of_range 1 ARGS bake default
+                 --params ${fuzz_data}/params/number_out_of_range.json -o ${tmp}/nr.vdb NO_FILE ${tmp}/nr.vdb
+                 STDERR "number_out_of_range.json: not valid JSON: .*number overflow parsing '1e999'")
+isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
+                 --fields ${fuzz_data}/fields/impossible_blosc_size.vdb
+                 STDERR "impossible_blosc_size.vdb: not a readable OpenVDB file \\(it declares impossible sizes\\)")
+isoskin_cli_test(sandbox_collada_runaway 1 ARGS info ${sandbox_data}/collada_runaway_allocation.dae
+                 --import-memory 256
+                 STDERR "collada_runaway_allocation.dae: reading it needs more memory than the import limit of 256 MiB")
