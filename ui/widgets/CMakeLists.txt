@@ -2,6 +2,7 @@
 # VTK stays in the .cpp files; the public header is Qt and plain data only.
 
 add_library(isoskin_widgets STATIC
+  include/isoskin/ui/animation_export.h
   include/isoskin/ui/gui_app.h
   include/isoskin/ui/main_window.h
   include/isoskin/ui/rig_document.h
@@ -11,6 +12,14 @@ add_library(isoskin_widgets STATIC
   src/bones_dock.cpp
   src/diagnostics_dock.h
   src/diagnostics_dock.cpp
+  src/document_pose.h
+  src/document_pose.cpp
+  src/export_dialog.h
+  src/export_dialog.cpp
+  src/export_job.h
+  src/export_job.cpp
+  src/export_status.h
+  src/export_status.cpp
   src/gui_app.cpp
   src/layers_dock.h
   src/layers_dock.cpp

@@ -1,5 +1,7 @@
 #include "isoskin/ui/main_window.h"
 
+#include <stdexcept>
+
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -17,6 +19,9 @@
 
 #include "bones_dock.h"
 #include "diagnostics_dock.h"
+#include "export_dialog.h"
+#include "export_job.h"
+#include "export_status.h"
 #include "isoskin/ui/rig_document.h"
 #include "layers_dock.h"
 #include "method_bar.h"
@@ -37,6 +42,8 @@ struct MainWindow::Impl {
   // Destroyed first (waiting for a running bake), before the widgets that
   // observe it.
   std::unique_ptr<RigDocument> doc;
+  // Cancels and waits for a running export when destroyed.
+  std::unique_ptr<ExportJob> exportJob;
 
   Viewport *viewport = nullptr;
   BonesDock *bones = nullptr;
@@ -46,10 +53,12 @@ struct MainWindow::Impl {
   LayersDock *layers = nullptr;
   QMenu *recentMenu = nullptr;
   QPointer<QMessageBox> error;
+  QPointer<ExportDialog> exportDialog;
 
   void buildUi();
   void wireViewport();
   void wireWindow();
+  void wireExport();
   void buildMenus();
   void showError(const QString &title, const QString &text);
   void addRecent(const QString &file);
@@ -111,6 +120,22 @@ void MainWindow::Impl::wireWindow() {
           &MainWindow::vertexHighlighted);
 }
 
+// The export job's progress and Cancel in the status bar, and its result.
+void MainWindow::Impl::wireExport() {
+  exportJob = std::make_unique<ExportJob>();
+  self->statusBar()->addPermanentWidget(new ExportStatus(*exportJob, self));
+  connect(exportJob.get(), &ExportJob::finished, self,
+          [this](const ExportResult &result) {
+            const QString message = exportSummary(result);
+            if (result.status == ExportResult::Status::Failed)
+              showError("Export failed", message);
+            else
+              self->statusBar()->showMessage(message);
+            emit self->exportFinished(
+                result.status == ExportResult::Status::Done, message);
+          });
+}
+
 void MainWindow::Impl::buildUi() {
   viewport = new Viewport(self);
   self->setCentralWidget(viewport);
@@ -131,6 +156,7 @@ void MainWindow::Impl::buildUi() {
   layers->hide();
   self->addToolBar(new MethodBar(*doc, self));
   wireWindow();
+  wireExport();
   self->setAcceptDrops(true);
   self->statusBar()->showMessage("ready");
 }
@@ -148,6 +174,11 @@ void MainWindow::Impl::buildMenus() {
   file->addAction("Open the &default arm", self,
                   [this]() { self->openDefaultRig(); });
   recentMenu = file->addMenu("Open &recent");
+  file->addSeparator();
+  QAction *exportAction = file->addAction("&Export animation...", self,
+                                          [this]() { self->showExportDialog(); });
+  exportAction->setObjectName("exportAction");
+  exportAction->setShortcut(QKeySequence("Ctrl+E"));
   file->addSeparator();
   QAction *quit = file->addAction("&Quit", self, [this]() { self->close(); });
   quit->setShortcut(QKeySequence::Quit);
@@ -331,6 +362,38 @@ QPoint MainWindow::barPosition(int vertex) {
 }
 
 QMessageBox *MainWindow::errorDialog() const { return impl_->error; }
+
+void MainWindow::showExportDialog() {
+  if (impl_->exportDialog != nullptr) {
+    impl_->exportDialog->raise();
+    return;
+  }
+  auto *dialog = new ExportDialog(*impl_->doc, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->onExport = [this](const AnimationExport &what) {
+    return exportAnimation(what);
+  };
+  impl_->exportDialog = dialog;
+  dialog->open();
+}
+
+QDialog *MainWindow::exportDialog() const { return impl_->exportDialog; }
+
+bool MainWindow::exportAnimation(const AnimationExport &what) {
+  try {
+    if (impl_->exportJob->isRunning())
+      throw std::runtime_error(
+          "an export is running: wait for it or cancel it");
+    return impl_->exportJob->start(makeExportRequest(*impl_->doc, what));
+  } catch (const std::exception &e) {
+    impl_->showError("Cannot export", QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::cancelExport() { impl_->exportJob->cancel(); }
+
+bool MainWindow::isExporting() const { return impl_->exportJob->isRunning(); }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent *event) {
   if (event->mimeData()->hasUrls())

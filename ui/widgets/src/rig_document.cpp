@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QSettings>
 
+#include "document_pose.h"
 #include "isoskin/rig/rig_import.h"
 #include "rig_document_impl.h"
 
@@ -27,15 +28,7 @@ int RigDocument::Impl::frames() const {
 }
 
 Pose RigDocument::Impl::currentPose() const {
-  Pose pose =
-      clip >= 0 && static_cast<size_t>(clip) < rig->clips.size()
-          ? clipPose(*rig, rig->clips[static_cast<size_t>(clip)], static_cast<float>(frame / fps))
-          : restPose(*rig);
-  JointRotations extra;
-  for (const auto& [joint, deg] : rotations)
-    extra.emplace_back(joint, glm::quat(glm::radians(deg)));
-  applyRotations(*rig, extra, pose);
-  return pose;
+  return DocumentPose{clip, fps, rotations}.at(*rig, frame);
 }
 
 void RigDocument::Impl::updateScene() {
@@ -173,6 +166,10 @@ QString RigDocument::path() const {
   return impl_->path;
 }
 
+std::shared_ptr<const Rig> RigDocument::rig() const {
+  return impl_->rig;
+}
+
 QString RigDocument::modelPath() const {
   return impl_->path == kDefaultModel ? QString("arm") : impl_->path;
 }
@@ -253,6 +250,10 @@ void RigDocument::setJointRotation(int joint, float rx, float ry, float rz) {
   impl_->rotations[joint] = {rx, ry, rz};
   emit poseChanged();
   impl_->updateScene();
+}
+
+std::map<int, glm::vec3> RigDocument::jointRotations() const {
+  return impl_->rotations;
 }
 
 glm::vec3 RigDocument::jointRotation(int joint) const {

@@ -114,6 +114,10 @@ bool RigDocument::hasFields() const {
   return impl_->deformer != nullptr && impl_->deformerRig == impl_->rig;
 }
 
+std::shared_ptr<const BakedFields> RigDocument::fields() const {
+  return hasFields() ? impl_->fields : nullptr;
+}
+
 QString RigDocument::bakeStatus() const {
   return impl_->bakeStatus;
 }

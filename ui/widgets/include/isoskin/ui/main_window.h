@@ -12,10 +12,12 @@
 #include <QStringList>
 
 #include "isoskin/base/params.h"
+#include "isoskin/ui/animation_export.h"
 #include "isoskin/implicit/correction.h"
 #include "isoskin/ui/scene_input.h"
 
 class QAction;
+class QDialog;
 class QMessageBox;
 
 namespace isoskin::ui {
@@ -97,6 +99,20 @@ class MainWindow : public QMainWindow {
   /// Points the camera at the model as posed now, fitting the viewport.
   void frameModel();
 
+  /// File > Export animation (Ctrl+E): opens the export dialog (window-modal, exportDialog()
+  /// while open), whose Export calls exportAnimation.
+  void showExportDialog();
+  QDialog* exportDialog() const;
+  /// Writes the document's model, clip, frame rate and posing as `what` says, in a worker
+  /// thread with a progress bar and Cancel in the status bar; exportFinished tells the end (the
+  /// status bar says what was written, an error dialog why not). Refused with an error dialog
+  /// and false: another export running, an unknown format, implicit without fields, frames
+  /// outside the clip.
+  bool exportAnimation(const AnimationExport& what);
+  /// The running export stops at its next frame and leaves no file.
+  void cancelExport();
+  bool isExporting() const;
+
   /// What is open and shown: the object every dock observes.
   RigDocument& document() const;
 
@@ -108,6 +124,9 @@ class MainWindow : public QMainWindow {
   void bakeFinished(bool ok);
   void frameChanged(int frame);
   void vertexHighlighted(int vertex);
+  /// An export ended: ok when its files are written; `message` as shown in the status bar or
+  /// the error dialog.
+  void exportFinished(bool ok, const QString& message);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;

@@ -6,6 +6,7 @@
 // through its signals and change it through its setters; none of them talks to another.
 // Qt and plain data only: the bake job, the deformers and VTK stay in the .cpp files.
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -17,6 +18,11 @@
 #include "isoskin/base/params.h"
 #include "isoskin/implicit/correction.h"
 #include "isoskin/ui/scene_input.h"
+
+namespace isoskin {
+struct BakedFields;  // isoskin/fields/bone_field.h
+struct Rig;          // isoskin/rig/rig.h
+}  // namespace isoskin
 
 namespace isoskin::ui {
 
@@ -40,6 +46,9 @@ class RigDocument : public QObject {
   QString path() const;
   /// The model shown: "arm" for the default rig, else the file's path.
   QString modelPath() const;
+  /// The rig open (nullptr before the first model). Shared, so that an export running in the
+  /// background keeps it while another model is opened.
+  std::shared_ptr<const Rig> rig() const;
   /// The clips of the model, in the rig's order.
   QStringList clips() const;
 
@@ -71,6 +80,8 @@ class RigDocument : public QObject {
   void setJointRotation(int joint, float rx, float ry, float rz);
   /// The extra rotation of `joint` (zero when it has none).
   glm::vec3 jointRotation(int joint) const;
+  /// Every extra rotation: joint -> degrees.
+  std::map<int, glm::vec3> jointRotations() const;
   /// Drops every extra rotation.
   void resetPose();
   /// -1 shows every bone, else only that bone's field, samples and slab (a bone of
@@ -93,6 +104,8 @@ class RigDocument : public QObject {
   bool isBaking() const;
   /// True when fields, iso-surfaces and the implicit deformer exist for the current model.
   bool hasFields() const;
+  /// The fields of the current model when hasFields(), else nullptr. Shared, as rig() is.
+  std::shared_ptr<const BakedFields> fields() const;
   /// "not baked", "baking", "baking 40%", "baked in 1.2 s", "cancelled", "failed: ...".
   QString bakeStatus() const;
   /// The longer text for the bake's label (with the warnings, "cancelling...").
