@@ -3,24 +3,19 @@
 # They need an X display; without one they run under `xvfb-run -a` (the wrapper below), so they
 # also run from a plain ctest.
 
-add_executable(isoskin_gui_test main_window_test.cpp)
-set_target_properties(isoskin_gui_test PROPERTIES AUTOMOC ON)
-target_include_directories(isoskin_gui_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
-target_link_libraries(isoskin_gui_test PRIVATE isoskin::widgets Qt5::Test isoskin_warnings)
+# One QtTest binary NAME from SOURCE, run as the CTest `gui.TEST` in its own work folder.
+function(isoskin_gui_test name source test)
+  add_executable(${name} ${source} gui_test_support.h)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+  target_link_libraries(${name} PRIVATE isoskin::widgets Qt5::Test isoskin_warnings)
+  add_test(NAME gui.${test}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${name}>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work_${test}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.cmake)
+  set_tests_properties(gui.${test} PROPERTIES LABELS gui TIMEOUT 300)
+endfunction()
 
-add_test(NAME gui.main_window
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:isoskin_gui_test>
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.cmake)
-set_tests_properties(gui.main_window PROPERTIES LABELS gui TIMEOUT 300)
-
+isoskin_gui_test(isoskin_gui_test main_window_test.cpp main_window)
 # File > Export animation: the dialog, the background export, Cancel and the error paths.
-add_executable(isoskin_gui_export_test export_test.cpp)
-set_target_properties(isoskin_gui_export_test PROPERTIES AUTOMOC ON)
-target_include_directories(isoskin_gui_export_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
-target_link_libraries(isoskin_gui_export_test PRIVATE isoskin::widgets Qt5::Test isoskin_warnings)
-
-add_test(NAME gui.export
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:isoskin_gui_export_test>
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/export_work
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.cmake)
-set_tests_properties(gui.export PROPERTIES LABELS gui TIMEOUT 600)
+isoskin_gui_test(isoskin_gui_export_test export_test.cpp export)

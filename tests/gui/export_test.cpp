@@ -20,6 +20,8 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -27,26 +29,16 @@
 #include <QtTest/QtTest>
 #include <glm/glm.hpp>
 
-#include "isoskin/ui/gui_app.h"
+#include "gui_test_support.h"
 #include "isoskin/ui/main_window.h"
 #include "synthetic_gltf.h"
 
+using isoskin::test::waitForBake;
+using isoskin::test::workDir;
 using isoskin::ui::AnimationExport;
 using isoskin::ui::MainWindow;
 
 namespace {
-
-QString workDir() {
-  const QByteArray w = qgetenv("ISOSKIN_TEST_WORK");
-  return w.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(w);
-}
-
-bool waitForBake(MainWindow& w) {
-  QSignalSpy spy(&w, &MainWindow::bakeFinished);
-  for (int i = 0; i < 600 && w.isBaking(); ++i)
-    spy.wait(200);
-  return !w.isBaking();
-}
 
 // A PC2 file: its header and samples.
 struct Pc2 {
@@ -147,6 +139,7 @@ class ExportTest : public QObject {
     dir = workDir() + "/export_" + QTest::currentTestFunction();
     QDir(dir).removeRecursively();
     QVERIFY(QDir().mkpath(dir));
+    QSettings().remove("export");  // no last export's folder and format
     w = std::make_unique<MainWindow>();
     w->resize(1200, 800);
     w->show();
@@ -197,6 +190,7 @@ class ExportTest : public QObject {
     QVERIFY(d->findChild<QLabel*>("exportFrames")->text().startsWith("21 of the 61 frames"));
     // For the eye: the dialog as the user sees it.
     QVERIFY(d->grab().save(workDir() + "/export_dialog.png"));
+    QVERIFY(QGuiApplication::primaryScreen()->grabWindow(0).save(workDir() + "/export_screen.png"));
     d->close();
     QTRY_VERIFY(w->exportDialog() == nullptr);
 
@@ -319,28 +313,20 @@ class ExportTest : public QObject {
   }
 
   void aCancelledExportLeavesNoFileAndTheUiGoesOn() {
-    w->setFps(240);  // 481 implicit frames: far more than the time it takes to cancel
+    w->setFps(240);  // 481 implicit frames: far more work than the few steps before Cancel
     const AnimationExport e = wholeClip("cancelled.pc2");
     QCOMPARE(e.last, 480);
     QSignalSpy done(w.get(), &MainWindow::exportFinished);
     QVERIFY(w->exportAnimation(e));
-    QVERIFY(w->isExporting());
+    QVERIFY(w->isExporting());  // it runs in the background
     auto* cancel = w->findChild<QPushButton*>("exportCancel");
     QVERIFY(cancel != nullptr);
     QVERIFY(cancel->isVisible());
-    // The event loop goes on, and the viewport's own implicit deformer plays frames meanwhile.
-    int ticks = 0;
-    QTimer tick;
-    connect(&tick, &QTimer::timeout, [&]() { ++ticks; });
-    tick.start(20);
-    for (int f = 1; ticks < 3 && done.isEmpty(); ++f) {
-      w->setFrame(f);
-      QTest::qWait(10);
-    }
+    // The viewport's own implicit deformer shows a frame meanwhile (the worker has its own).
+    w->setFrame(100);
     QVERIFY(!w->corrections().empty());
-    QVERIFY(done.isEmpty());
     cancel->click();
-    QVERIFY(done.wait(120000));
+    QTRY_VERIFY_WITH_TIMEOUT(!done.isEmpty(), 120000);
     QCOMPARE(done.front().at(0).toBool(), false);
     QVERIFY(done.front().at(1).toString().contains("cancelled"));
     QVERIFY(!w->isExporting());
@@ -349,6 +335,18 @@ class ExportTest : public QObject {
     QCOMPARE(QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
              QStringList());
     QVERIFY(w->errorDialog() == nullptr);
+
+    // Not cancelled, the same export ends with every frame, the event loop running meanwhile.
+    int ticks = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, [&]() { ++ticks; });
+    tick.start(20);
+    QString message;
+    QVERIFY2(exportAndWait(e, &message), qPrintable(message));
+    QVERIFY(ticks >= 1);
+    const Pc2 pc2 = readPc2(e.path);
+    QVERIFY(pc2.valid);
+    QCOMPARE(pc2.samples, 481);
   }
 
   void badOutputsGiveAnErrorDialogNamingTheFile() {
@@ -400,7 +398,8 @@ class ExportTest : public QObject {
     const QString file = dir + "/triangle.gltf";
     isoskin::test::writeSyntheticGltf(file.toStdString(), {});
     QVERIFY(w->openFile(file));
-    QVERIFY(waitForBake(*w));
+    waitForBake(*w);
+    QVERIFY(!w->isBaking());
     QVERIFY(!w->hasFields());
     QCOMPARE(w->frameCount(), 1);
     AnimationExport e = wholeClip("triangle.pc2");  // implicit: no fields
@@ -418,13 +417,6 @@ class ExportTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  isoskin::ui::setVtkSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("isoskin-test");
-  QApplication::setApplicationName("isoskin-test");
-  ExportTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+ISOSKIN_GUI_TEST_MAIN(ExportTest)
 
 #include "export_test.moc"

@@ -20,19 +20,16 @@
 #include <QUrl>
 #include <QtTest/QtTest>
 
-#include "isoskin/ui/gui_app.h"
+#include "gui_test_support.h"
 #include "isoskin/ui/main_window.h"
 #include "synthetic_gltf.h"
 
+using isoskin::test::waitForBake;
+using isoskin::test::workDir;
 using isoskin::ui::Layer;
 using isoskin::ui::MainWindow;
 
 namespace {
-
-QString workDir() {
-  const QByteArray w = qgetenv("ISOSKIN_TEST_WORK");
-  return w.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(w);
-}
 
 // Pixels whose largest channel differs by more than 10 levels.
 int differingPixels(const QImage& a, const QImage& b) {
@@ -51,16 +48,6 @@ int differingPixels(const QImage& a, const QImage& b) {
     }
   }
   return n;
-}
-
-bool waitForBake(MainWindow& w, int ms = 120000) {
-  if (!w.isBaking()) return w.hasFields();
-  QSignalSpy spy(&w, &MainWindow::bakeFinished);
-  QElapsedTimer t;
-  t.start();
-  while (w.isBaking() && t.elapsed() < ms)
-    spy.wait(200);
-  return !w.isBaking();
 }
 
 // Sends a left click to the VTK widget under `pos` (a position in `host`).
@@ -351,13 +338,6 @@ class MainWindowTest : public QObject {
   }
 };
 
-int main(int argc, char** argv) {
-  isoskin::ui::setVtkSurfaceFormat();
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("isoskin-test");
-  QApplication::setApplicationName("isoskin-test");
-  MainWindowTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+ISOSKIN_GUI_TEST_MAIN(MainWindowTest)
 
 #include "main_window_test.moc"

@@ -1,0 +1,45 @@
+#pragma once
+// What the GUI tests share: their work folder, waiting for a bake, and main().
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QtTest/QtTest>
+
+#include "isoskin/ui/gui_app.h"
+#include "isoskin/ui/main_window.h"
+
+namespace isoskin::test {
+
+/// The test's own folder (ISOSKIN_TEST_WORK, set by run_gui_test.cmake), else the temp folder.
+inline QString workDir() {
+  const QByteArray w = qgetenv("ISOSKIN_TEST_WORK");
+  return w.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(w);
+}
+
+/// Waits up to `ms` for a running bake to end; true when none runs then. Without a bake
+/// running, true when the fields exist.
+inline bool waitForBake(ui::MainWindow& w, int ms = 120000) {
+  if (!w.isBaking()) return w.hasFields();
+  QSignalSpy spy(&w, &ui::MainWindow::bakeFinished);
+  QElapsedTimer t;
+  t.start();
+  while (w.isBaking() && t.elapsed() < ms)
+    spy.wait(200);
+  return !w.isBaking();
+}
+
+}  // namespace isoskin::test
+
+/// main() of a GUI test: VTK's surface format, then the QApplication with the tests' settings
+/// name, then the QtTest class.
+#define ISOSKIN_GUI_TEST_MAIN(TestClass)               \
+  int main(int argc, char** argv) {                    \
+    isoskin::ui::setVtkSurfaceFormat();                \
+    QApplication app(argc, argv);                      \
+    QApplication::setOrganizationName("isoskin-test"); \
+    QApplication::setApplicationName("isoskin-test");  \
+    TestClass test;                                    \
+    return QTest::qExec(&test, argc, argv);            \
+  }
