@@ -31,6 +31,7 @@
 
 #include "gui_test_support.h"
 #include "isoskin/ui/main_window.h"
+#include "isoskin/ui/rig_document.h"
 #include "synthetic_gltf.h"
 
 using isoskin::test::waitForBake;
@@ -292,11 +293,14 @@ class ExportTest : public QObject {
     const std::vector<glm::vec3> posed = w->sceneInput().meshes.front().positions;
     QVERIFY(largestDistance(posed, pc2.positions.data()) < 1e-5f * diagonal());
 
+    w->document().resetPose();
     w->setClip(w->clips().indexOf("twist"));
     e = wholeClip("skinned.glb");
     e.gltfSkinned = true;
     QVERIFY2(exportAndWait(e, &message), qPrintable(message));
     QVERIFY(message.contains("glTF skinned"));
+    // The writer's warnings reach the status bar (the arm's twist collapses LBS at the elbow).
+    QVERIFY(message.contains("warning: ") && message.contains("near-singular"));
     const QJsonObject gltf = readGlbJson(e.path);
     QCOMPARE(gltf["skins"].toArray().size(), 1);
     QCOMPARE(gltf["animations"][0]["name"].toString(), QString("twist"));

@@ -98,10 +98,15 @@ QString exportSummary(const ExportResult& r) {
           .arg(r.clip.empty() ? QString("rest pose") : "clip " + QString::fromStdString(r.clip))
           .arg(QString::fromStdString(r.written))
           .arg(r.seconds, 0, 'f', 1);
+  // The writers' lines start with the file's name, said once already.
+  const std::string prefix = r.path + ": ";
+  auto shorter = [&](const std::string& text) {
+    return QString::fromStdString(text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text);
+  };
   for (const std::string& note : r.notes)
-    line += "; " + QString::fromStdString(note);
+    line += "; " + shorter(note);
   for (const std::string& warning : r.warnings)
-    line += "; warning: " + QString::fromStdString(warning);
+    line += "; warning: " + shorter(warning);
   return line;
 }
 
