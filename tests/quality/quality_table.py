@@ -91,10 +91,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--params")
     a = ap.parse_args()
-    header = ("| clip | LBS | DQS | Delta Mush | implicit | misses |\n"
-              "|---|---|---|---|---|---|\n"
-              "cells: mean new self-intersecting pairs per frame / volume error / "
-              "mean edge distortion / max edge distortion")
+    header = ("cells: mean new self-intersecting pairs per frame / volume error / "
+              "mean edge distortion / max edge distortion\n\n"
+              "| clip | LBS | DQS | Delta Mush | implicit | misses |\n"
+              "|---|---|---|---|---|---|")
     if a.case:
         case = next((c for c in CASES if c[0] == a.case), None)
         if case is None:
@@ -104,7 +104,7 @@ def main():
         if m is None:
             print(why)
             return 0 if why.startswith("SKIPPED") else 1
-        print(header.splitlines()[0])
+        print(header.splitlines()[2])
         print(row(case[0], m))
         return 1 if misses(m) else 0
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
@@ -117,7 +117,7 @@ def main():
             continue
         print(row(case[0], m))
         met += not misses(m)
-    print(f"implicit meets every target on {met} of {len(results)} clips")
+    print(f"\nimplicit meets every target on {met} of {len(results)} clips")
     return 0
 
 
