@@ -111,7 +111,9 @@ void addWithSplits(HalfEdgeMesh& he, std::vector<std::vector<uint32_t>>& copies,
   for (int k = 0; k < 3; ++k) {
     if (pick[k] == kNew) {
       pick[k] = static_cast<uint32_t>(he.mesh.n_vertices());
-      he.mesh.add_vertex(he.mesh.point(VertexHandle(static_cast<int>(t[k]))));
+      // A copy: add_vertex may grow the point array that point() refers into.
+      const TriMesh::Point p = he.mesh.point(VertexHandle(static_cast<int>(t[k])));
+      he.mesh.add_vertex(p);
       he.welded.push_back(t[k]);
       copies[t[k]].push_back(pick[k]);
       he.split[t[k]] = 1;
