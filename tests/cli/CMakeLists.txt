@@ -323,6 +323,12 @@ isoskin_cli_test(fuzz_params_number_out_of_range 1 ARGS bake default
 isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
                  --fields ${fuzz_data}/fields/impossible_blosc_size.vdb
                  STDERR "impossible_blosc_size.vdb: not a readable OpenVDB file \\(it declares impossible sizes\\)")
+# Under ASan a throwing new that cannot be met ends the process (asan_new_delete reports the
+# out-of-memory whatever allocator_may_return_null says), so the bad_alloc this test checks
+# cannot happen there; the dev stage runs it, and the fields fuzzer caps new to reach it.
+if(ISOSKIN_SANITIZE)
+  set_tests_properties(cli.fuzz_fields_impossible_size PROPERTIES DISABLED TRUE)
+endif()
 isoskin_cli_test(sandbox_collada_runaway 1 ARGS info ${sandbox_data}/collada_runaway_allocation.dae
                  --import-memory 256
                  STDERR "collada_runaway_allocation.dae: reading it needs more memory than the import limit of 256 MiB")
