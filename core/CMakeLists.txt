@@ -48,6 +48,7 @@ add_library(isoskin_core
   implicit/implicit_deformer.cpp
   implicit/mean_value_weights.cpp
   implicit/skin_binding.cpp
+  implicit/volume_guard.cpp
   quality/quality_metrics.cpp
   quality/triangle_bvh.cpp
   io/atomic_file.cpp

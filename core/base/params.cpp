@@ -95,6 +95,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "smoothing_iterations", p.correction.smoothingIterations, Range<int>{0, 100});
   v("correction", "smoothing_rings", p.correction.smoothingRings, Range<int>{0, 20});
   v("correction", "displacement_smoothing", p.correction.displacementSmoothing, Range<int>{0, 100});
+  v("correction", "volume_guard", p.correction.volumeGuard);
 }
 
 std::string keyName(const char* section, const char* key) {

@@ -108,6 +108,7 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
     }
   }
   rings_ = meanValueWeights(*mesh, rest, normals);
+  volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
 }
 
 ImplicitDeformer::~ImplicitDeformer() = default;
@@ -441,6 +442,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   const std::vector<glm::dvec3> marched = positions_;
   smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
                       positions_);
+  if (c.volumeGuard) volumeGuard_->apply(base, held, positions_);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -89,8 +89,16 @@ bool coplanarSegmentTriangle(const D3& s0, const D3& s1, const D3 t[3], const D3
 bool segmentTriangle(const D3& s0, const D3& s1, int o0, int o1, const D3 t[3], const D3& n) {
   if (o0 == o1 && o0 != 0) return false;
   if (o0 == 0 && o1 == 0) return coplanarSegmentTriangle(s0, s1, t, n);
-  // The segment meets the plane in one point; it is inside the triangle when the directed
-  // line passes on the same side of all three edges (Pluecker-style sign test).
+  if (o0 == 0 || o1 == 0) {
+    // One end is on the plane (within the tolerance), so that end is where the segment meets
+    // it. The line through the segment would not do: nearly parallel to the plane, it may
+    // pass through the triangle far beyond the end (a cylinder's strip beside its neighbour).
+    const auto axes = projectionAxes(n);
+    const D2 q[3] = {project(t[0], axes), project(t[1], axes), project(t[2], axes)};
+    return pointInTriangle2(project(o0 == 0 ? s0 : s1, axes), q);
+  }
+  // The segment crosses the plane; it meets the triangle when the directed line passes on the
+  // same side of all three edges (Pluecker-style sign test).
   const int e0 = orient3(s0, s1, t[0], t[1]);
   const int e1 = orient3(s0, s1, t[1], t[2]);
   const int e2 = orient3(s0, s1, t[2], t[0]);

@@ -62,6 +62,25 @@ TEST(TriTri, SeparatedAndNearMissesDoNot) {
   EXPECT_FALSE(intersectAllOrders(kBase, {{0, 0, 1e-4f}, {2, 0, 1e-4f}, {0, 2, 1e-4f}}));
 }
 
+TEST(TriTri, AnEdgeAlongThePlaneEndingOnItIsNoCrossing) {
+  // Two strips of the arm's cylinder a quad apart, as a correction left them: the first's
+  // vertical edge (z 3.375 to 3.5) ends within rounding of the second's nearly vertical plane,
+  // and its line runs on through the second's vertex at z 3.625. Exact rational arithmetic puts
+  // the triangles 1.4e-6 to 0.035 apart; a line test through the snapped end called it a hit.
+  const Tri a = {V(-0.923879623f, 0.382683277f, 3.375f),
+                 glm::vec3(-0.983805716f, 0.195193231f, 3.499755383f),
+                 glm::vec3(-0.923879623f, 0.382683277f, 3.5f)};
+  const Tri b = {V(-0.831469655f, 0.555570185f, 3.5f),
+                 glm::vec3(-0.923879623f, 0.382683277f, 3.625f),
+                 glm::vec3(-0.831468463f, 0.555569470f, 3.625f)};
+  EXPECT_FALSE(intersectAllOrders(a, b));
+  // The same edge reaching into the second triangle's span does cross it.
+  Tri c = a;
+  c.c.z = 3.7f;
+  c.a.z = 3.6f;
+  EXPECT_TRUE(intersectAllOrders(c, b));
+}
+
 TEST(TriTri, TouchingCounts) {
   // A vertex of the second on the first's interior.
   EXPECT_TRUE(intersectAllOrders(kBase, {{0.5f, 0.5f, 0}, {0.5f, 0.5f, 1}, {1, 0.5f, 1}}));

@@ -137,6 +137,9 @@ struct CorrectionParams {
   /// one-ring at the end of the frame (contact vertices and uncorrected ones are held), so one
   /// vertex cannot spike or fold away from its neighbours.
   int displacementSmoothing = 2;
+  /// Give each closed piece of skin back the volume the correction took below its rest volume
+  /// by undoing part of the inward corrections off contact (implicit/volume_guard.h).
+  bool volumeGuard = true;
 };
 
 struct ImplicitSkinningParams {

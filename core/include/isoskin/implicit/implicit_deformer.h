@@ -35,7 +35,9 @@
 //  - then smoothing_iterations of uniform Laplacian smoothing weighted 1 on contact vertices and
 //    halved each ring for smoothing_rings rings, and the vertices around them march back;
 //  - at the end, the displacement from the base times the confidence, smoothed over
-//    displacement_smoothing rounds with contact and untouched vertices held.
+//    displacement_smoothing rounds with contact and untouched vertices held;
+//  - and a closed piece left below its rest volume gets back what the inward corrections off
+//    contact took (volume_guard.h).
 //
 // All the work is on welded vertices (Rig::welding), so seam duplicates get the same position
 // and the relaxation sees the real one-rings. Parallel (TBB) and deterministic: every pass
@@ -61,6 +63,7 @@
 #include "isoskin/implicit/global_field.h"
 #include "isoskin/implicit/mean_value_weights.h"
 #include "isoskin/implicit/skin_binding.h"
+#include "isoskin/implicit/volume_guard.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
 
@@ -118,6 +121,7 @@ class ImplicitDeformer : public Deformer {
   SkinBinding binding_;                          // per welded vertex: own bones, iso, confidence
   VertexRows neighbours_;                        // welded one-rings (RestMesh::neighbours)
   OneRingWeights rings_;                         // welded one-rings, mean-value weights at rest
+  std::unique_ptr<VolumeGuard> volumeGuard_;     // rest volumes of the closed pieces
   std::vector<glm::vec3> base_;                  // per file vertex, last frame
   std::vector<Correction> corrections_;          // per file vertex, last frame
   std::vector<glm::dvec3> positions_, scratch_;  // per welded vertex

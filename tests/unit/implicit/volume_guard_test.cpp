@@ -1,0 +1,87 @@
+#include "isoskin/implicit/volume_guard.h"
+
+#include <gtest/gtest.h>
+
+namespace isoskin {
+namespace {
+
+// A unit octahedron (closed, outward wound, volume 4/3: vertices 0..5) and one open triangle
+// (vertices 6..8) beside it.
+RestMesh octahedronAndTriangle() {
+  RestMesh m;
+  m.positions = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
+                 {0, 0, -1}, {3, 0, 0},  {4, 0, 0}, {3, 1, 0}};
+  m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5},
+                 {1, 2, 5}, {3, 1, 5}, {0, 3, 5}, {6, 7, 8}};
+  m.triangleComponent = {0, 0, 0, 0, 0, 0, 0, 0, 1};
+  m.componentClosed = {true, false};
+  return m;
+}
+
+double octahedronVolume(const std::vector<glm::dvec3>& p) {
+  const RestMesh m = octahedronAndTriangle();
+  double six = 0.0;
+  for (size_t t = 0; t < 8; ++t)
+    six += glm::dot(p[m.triangles[t].x], glm::cross(p[m.triangles[t].y], p[m.triangles[t].z]));
+  return six / 6.0;
+}
+
+std::vector<glm::dvec3> scaled(const RestMesh& m, double s) {
+  std::vector<glm::dvec3> p;
+  for (const glm::vec3& q : m.positions)
+    p.push_back(glm::dvec3(q) * s);
+  return p;
+}
+
+TEST(VolumeGuard, GivesBackTheVolumeTheCorrectionTookAndNoMore) {
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> base = scaled(m, 1.1);  // the base bulged
+  std::vector<glm::dvec3> p = scaled(m, 0.9);           // the correction shrank it
+  p[6] += glm::dvec3(0, 0, -0.5);                       // the open triangle has no volume
+  const std::vector<glm::dvec3> before = p;
+  guard.apply(base, std::vector<bool>(9, false), p);
+  EXPECT_NEAR(octahedronVolume(p), 4.0 / 3.0, 1e-9);
+  for (size_t v = 0; v < 6; ++v) {  // back along the normal to the rest radius, not beyond
+    EXPECT_NEAR(glm::length(p[v]), 1.0, 1e-9) << v;
+    EXPECT_NEAR(glm::length(glm::cross(p[v], before[v])), 0.0, 1e-12) << v;
+  }
+  EXPECT_EQ(p[6], before[6]);
+}
+
+TEST(VolumeGuard, UndoesAtMostTheInwardPartAndHoldsContacts) {
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> base = scaled(m, 0.95);  // the base lost volume already
+  std::vector<glm::dvec3> p = scaled(m, 0.8);
+  p[2] += glm::dvec3(0.1, 0, 0);  // a tangential part stays
+  std::vector<bool> held(9, false);
+  held[4] = true;
+  guard.apply(base, held, p);
+  EXPECT_EQ(p[4], glm::dvec3(0, 0, 0.8));  // a contact vertex stays on its side
+  for (size_t v : {0, 1, 3, 5})
+    EXPECT_NEAR(glm::length(p[v]), 0.95, 1e-9) << v;
+  EXPECT_NEAR(p[2].y, 0.95, 1e-9);  // the normal of the base skin at vertex 2 is +y
+  EXPECT_NEAR(p[2].x, 0.1, 1e-9);
+  EXPECT_LT(octahedronVolume(p), 4.0 / 3.0);
+}
+
+TEST(VolumeGuard, LeavesAPieceAtOrAboveItsRestVolumeAlone) {
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> base = scaled(m, 1.2);
+  std::vector<glm::dvec3> p = scaled(m, 1.05);
+  const std::vector<glm::dvec3> before = p;
+  guard.apply(base, std::vector<bool>(9, false), p);
+  EXPECT_EQ(p, before);
+}
+
+TEST(VolumeGuard, RefusesArraysOfAnotherSize) {
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  std::vector<glm::dvec3> p = scaled(m, 0.5);
+  EXPECT_THROW(guard.apply(scaled(m, 1.0), std::vector<bool>(8, false), p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace isoskin
