@@ -52,10 +52,7 @@ void addImportLimitOptions(CLI::App& app) {
       ->check(CLI::Range(16.0, 1048576.0));
   app.add_option_function<double>(
          "--import-seconds",
-         [](double s) {
-           gImportLimits.cpuSeconds = s;
-           gImportLimits.wallSeconds = 1.5 * s;
-         },
+         [](double s) { gImportLimits.setSeconds(s); },
          "CPU seconds a model import may take (wall clock: 1.5 times that; default 120)")
       ->check(CLI::Range(1.0, 86400.0));
 }

@@ -194,6 +194,11 @@ uint64_t ImportLimits::defaultMemoryBytes() {
   return std::min(fourGiB, static_cast<uint64_t>(pages) * static_cast<uint64_t>(page) / 2);
 }
 
+void ImportLimits::setSeconds(double cpu) {
+  cpuSeconds = cpu;
+  wallSeconds = 1.5 * cpu;
+}
+
 std::string importWorkerPath() {
   if (const char* env = std::getenv("ISOSKIN_IMPORT_WORKER"); env != nullptr && *env != '\0')
     return env;

@@ -1,5 +1,7 @@
 # GUI tests (QtTest, label `gui`): the main window on the default rig, layers, timeline, posing,
-# picking, re-bake and cancel, bad files, drag and drop; File > Export animation (export_test).
+# picking, re-bake and cancel, bad files, drag and drop; File > Export animation (export_test);
+# opening a model in the background with Cancel (import_test); many models and cancelled
+# re-bakes in a row without the memory growing (churn_test).
 # They need an X display; without one they run under `xvfb-run -a` (the wrapper below), so they
 # also run from a plain ctest.
 
@@ -8,6 +10,7 @@ function(isoskin_gui_test name source test)
   add_executable(${name} ${source} gui_test_support.h)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+  target_compile_definitions(${name} PRIVATE ISOSKIN_MODELS_DIR="${ISOSKIN_MODELS_DIR}")
   target_link_libraries(${name} PRIVATE isoskin::widgets Qt5::Test isoskin_warnings)
   add_test(NAME gui.${test}
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${name}>
@@ -19,3 +22,8 @@ endfunction()
 isoskin_gui_test(isoskin_gui_test main_window_test.cpp main_window)
 # File > Export animation: the dialog, the background export, Cancel and the error paths.
 isoskin_gui_test(isoskin_gui_export_test export_test.cpp export)
+# Opening a model: the worker thread and process, the busy bar, Cancel, crashes and limits.
+isoskin_gui_test(isoskin_gui_import_test import_test.cpp import)
+# 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: the resident
+# memory after the first model grows by at most 50 MB.
+isoskin_gui_test(isoskin_gui_churn_test churn_test.cpp churn)

@@ -401,7 +401,8 @@ class ExportTest : public QObject {
   void aModelWithoutFieldsOrClipExportsItsOnePosedFrame() {
     const QString file = dir + "/triangle.gltf";
     isoskin::test::writeSyntheticGltf(file.toStdString(), {});
-    QVERIFY(w->openFile(file));
+    w->openFile(file);
+    QVERIFY(isoskin::test::waitForImport(*w));
     waitForBake(*w);
     QVERIFY(!w->isBaking());
     QVERIFY(!w->hasFields());

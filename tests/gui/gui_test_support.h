@@ -1,5 +1,5 @@
 #pragma once
-// What the GUI tests share: their work folder, waiting for a bake, and main().
+// What the GUI tests share: their work folder, waiting for an import or a bake, and main().
 
 #include <QApplication>
 #include <QDir>
@@ -28,6 +28,16 @@ inline bool waitForBake(ui::MainWindow& w, int ms = 120000) {
   while (w.isBaking() && t.elapsed() < ms)
     spy.wait(200);
   return !w.isBaking();
+}
+
+/// Waits up to `ms` for the import started by openFile to end; true when its model is in place.
+inline bool waitForImport(ui::MainWindow& w, int ms = 60000) {
+  QSignalSpy spy(&w, &ui::MainWindow::importFinished);
+  QElapsedTimer t;
+  t.start();
+  while (w.isImporting() && t.elapsed() < ms)
+    spy.wait(200);
+  return !spy.isEmpty() && spy.last().at(0).toBool();
 }
 
 }  // namespace isoskin::test

@@ -25,6 +25,7 @@
 #include "synthetic_gltf.h"
 
 using isoskin::test::waitForBake;
+using isoskin::test::waitForImport;
 using isoskin::test::workDir;
 using isoskin::ui::Layer;
 using isoskin::ui::MainWindow;
@@ -247,15 +248,19 @@ class MainWindowTest : public QObject {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("{ this is not glTF");
     f.close();
-    QVERIFY(!w->openFile(bad));
+    w->openFile(bad);
+    QVERIFY(w->isImporting());
+    QVERIFY(!waitForImport(*w));
     QVERIFY(w->errorDialog() != nullptr);
     QVERIFY(w->errorDialog()->isVisible());
     QVERIFY(w->errorDialog()->text().contains("broken.gltf") ||
             w->errorDialog()->windowTitle().contains("broken.gltf"));
     QCOMPARE(w->modelPath(), QString("arm"));  // the previous model stays
     w->errorDialog()->close();
-    QVERIFY(!w->openFile(workDir() + "/missing.fbx"));
+    w->openFile(workDir() + "/missing.fbx");
+    QVERIFY(!waitForImport(*w));
     QVERIFY(w->errorDialog() != nullptr);
+    QVERIFY(w->errorDialog()->text().contains("missing.fbx"));
     QCOMPARE(w->modelPath(), QString("arm"));
   }
 
@@ -270,6 +275,8 @@ class MainWindowTest : public QObject {
     QVERIFY(enter.isAccepted());
     QDropEvent drop(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(w.get(), &drop);
+    QVERIFY(w->isImporting());
+    QVERIFY(waitForImport(*w));
     QCOMPARE(w->modelPath(), file);
     QCOMPARE(w->sceneInput().meshes.front().positions.size(), size_t(3));
     QVERIFY(w->recentFiles().contains(QFileInfo(file).absoluteFilePath()));

@@ -18,9 +18,12 @@ add_library(isoskin_widgets STATIC
   src/export_dialog.cpp
   src/export_job.h
   src/export_job.cpp
-  src/export_status.h
-  src/export_status.cpp
   src/gui_app.cpp
+  src/import_job.h
+  src/import_job.cpp
+  src/job_progress.h
+  src/job_status.h
+  src/job_status.cpp
   src/layers_dock.h
   src/layers_dock.cpp
   src/main_window.cpp
@@ -33,6 +36,7 @@ add_library(isoskin_widgets STATIC
   src/rig_document_impl.h
   src/rig_document.cpp
   src/rig_document_bake.cpp
+  src/rig_document_import.cpp
   src/timeline_dock.h
   src/timeline_dock.cpp
   src/vtk_views.h

@@ -9,23 +9,17 @@
 #include <vector>
 
 #include "isoskin/base/params.h"
-#include "isoskin/base/progress.h"
 #include "isoskin/fields/bone_field.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/ui/rig_scene.h"
+#include "job_progress.h"
 
 namespace isoskin::ui {
 
-class BakeProgress : public Progress {
+class BakeProgress : public JobProgress {
  public:
-  std::atomic<bool> cancel{false};
-  std::atomic<int> percent{0};
   std::atomic<int> stage{0};  // 0 sampling, 1 baking, 2 iso-surfaces, 3 deformer
-  bool wasInterrupted(int p) override {
-    if (p >= 0) percent = p;
-    return cancel.load();
-  }
 };
 
 struct BakeResult {

@@ -46,7 +46,7 @@ ExportRequest makeExportRequest(const RigDocument& doc, const AnimationExport& w
   return r;
 }
 
-ExportResult runExport(const ExportRequest& request, std::shared_ptr<ExportProgress> progress) {
+ExportResult runExport(const ExportRequest& request, std::shared_ptr<JobProgress> progress) {
   ExportResult result;
   result.path = request.path;
   result.method = request.method;
@@ -129,7 +129,7 @@ ExportJob::~ExportJob() {
 
 bool ExportJob::start(const ExportRequest& request) {
   if (running_) return false;
-  progress_ = std::make_shared<ExportProgress>();
+  progress_ = std::make_shared<JobProgress>();
   running_ = true;
   watcher_.setFuture(QtConcurrent::run(runExport, request, progress_));
   timer_.start();

@@ -1,8 +1,8 @@
 #pragma once
 // File > Export animation in the background: the document's model, clip, frame rate and posing
 // deformed frame by frame (isoskin/skinning/deform_sequence.h) into a FrameSink
-// (isoskin/io/frame_sink.h) in a worker thread (QtConcurrent). The UI polls ExportProgress and
-// sets its cancel flag, as for the bake (bake_job.h); a cancelled or failed export leaves no
+// (isoskin/io/frame_sink.h) in a worker thread (QtConcurrent). The UI polls its JobProgress
+// and sets the cancel flag, as for the bake (bake_job.h); a cancelled or failed export leaves no
 // file (the sinks write atomically).
 //
 // The worker makes its own deformer instead of borrowing the document's: ImplicitDeformer::deform
@@ -13,7 +13,6 @@
 // costs the skin binding and per-vertex buffers, not another bake; and it keeps the fields it was
 // started with when the document re-bakes or opens another model meanwhile.
 
-#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,9 +24,9 @@
 
 #include "document_pose.h"
 #include "isoskin/base/params.h"
-#include "isoskin/base/progress.h"
 #include "isoskin/io/frame_sink.h"
 #include "isoskin/ui/animation_export.h"
+#include "job_progress.h"
 
 namespace isoskin {
 struct BakedFields;
@@ -54,16 +53,6 @@ struct ExportRequest {
 /// the clip.
 ExportRequest makeExportRequest(const RigDocument& doc, const AnimationExport& what);
 
-class ExportProgress : public Progress {
- public:
-  std::atomic<bool> cancel{false};
-  std::atomic<int> percent{0};
-  bool wasInterrupted(int p) override {
-    if (p >= 0) percent = p;
-    return cancel.load();
-  }
-};
-
 struct ExportResult {
   enum class Status { Done, Cancelled, Failed } status = Status::Failed;
   std::string error;  // names the file
@@ -77,7 +66,7 @@ struct ExportResult {
 
 /// Makes the deformer and writes every frame. Never throws: failures and cancellation are in the
 /// result's status.
-ExportResult runExport(const ExportRequest& request, std::shared_ptr<ExportProgress> progress);
+ExportResult runExport(const ExportRequest& request, std::shared_ptr<JobProgress> progress);
 
 /// One line for the status bar or the error dialog: what was written (files, frames, size, notes,
 /// warnings), that it was cancelled, or why it failed.
@@ -110,7 +99,7 @@ class ExportJob : public QObject {
 
  private:
   QFutureWatcher<ExportResult> watcher_;
-  std::shared_ptr<ExportProgress> progress_;
+  std::shared_ptr<JobProgress> progress_;
   QTimer timer_;
   bool running_ = false;
 };

@@ -2,16 +2,20 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QMessageBox>
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include "isoskin/rig/import_sandbox.h"
 #include "isoskin/ui/main_window.h"
+#include "isoskin/ui/rig_document.h"
 
 namespace isoskin::ui {
 
@@ -26,6 +30,13 @@ bool haveDisplay(int argc, char** argv) {
   const char* d = std::getenv("DISPLAY");
   const char* w = std::getenv("WAYLAND_DISPLAY");
   return (d != nullptr && *d != '\0') || (w != nullptr && *w != '\0');
+}
+
+// `text` as a number within [low, high].
+bool numberIn(const QString& text, double low, double high, double& value) {
+  bool ok = false;
+  value = text.toDouble(&ok);
+  return ok && value >= low && value <= high;
 }
 
 }  // namespace
@@ -63,14 +74,37 @@ int runGui(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Write the window to OUT.png once baked, then quit.",
                                 "OUT.png");
   const QCommandLineOption size("size", "Window size for --screenshot.", "WxH", "1280x800");
-  for (const QCommandLineOption& o : {anim, clip, frame, method, layers, bone, shot, size})
+  const QCommandLineOption importMemory(
+      "import-memory", "Memory a model import may take, MiB (default: 4096, or half the RAM when less).",
+      "MIB");
+  const QCommandLineOption importSeconds(
+      "import-seconds", "CPU seconds a model import may take (wall clock: 1.5 times that; default 120).",
+      "S");
+  for (const QCommandLineOption& o :
+       {anim, clip, frame, method, layers, bone, shot, size, importMemory, importSeconds})
     parser.addOption(o);
   parser.process(app);
 
+  // The same limits and bounds as isoskin-cli's options.
+  ImportLimits limits;
+  double value = 0.0;
+  if (parser.isSet(importMemory)) {
+    if (!numberIn(parser.value(importMemory), 16.0, 1048576.0, value)) {
+      std::fprintf(stderr, "isoskin: --import-memory: a number of MiB from 16 to 1048576\n");
+      return 1;
+    }
+    limits.memoryBytes = static_cast<uint64_t>(value * 1048576.0);
+  }
+  if (parser.isSet(importSeconds)) {
+    if (!numberIn(parser.value(importSeconds), 1.0, 86400.0, value)) {
+      std::fprintf(stderr, "isoskin: --import-seconds: a number of seconds from 1 to 86400\n");
+      return 1;
+    }
+    limits.setSeconds(value);
+  }
+
   MainWindow window;
-  const QStringList positional = parser.positionalArguments();
-  if (!positional.isEmpty() && positional.front() != "default")
-    window.openFile(positional.front(), parser.values(anim));
+  window.document().setImportLimits(limits);
   if (parser.isSet(method)) window.setMethod(parser.value(method));
   if (parser.isSet(layers)) {
     for (size_t l = 0; l < kLayerCount; ++l)
@@ -80,17 +114,31 @@ int runGui(int argc, char** argv) {
       if (parseLayer(name.toStdString(), l)) window.layerAction(l)->setChecked(true);
     }
   }
-  if (parser.isSet(clip)) {
-    const QString c = parser.value(clip);
-    const int byName = window.clips().indexOf(c);
-    window.setClip(byName >= 0 ? byName : c.toInt());
-  }
-  if (parser.isSet(frame)) window.setFrame(parser.value(frame).toInt());
-  if (parser.isSet(bone)) {
-    const SceneInput& in = window.sceneInput();
-    for (size_t b = 0; b < in.bones.size(); ++b)
-      if (QString::fromStdString(in.bones[b].name) == parser.value(bone))
-        window.selectBone(static_cast<int>(b));
+  // The clip, frame and bone are the model's: chosen once it is in place.
+  auto chooseInModel = [&]() {
+    if (parser.isSet(clip)) {
+      const QString c = parser.value(clip);
+      const int byName = window.clips().indexOf(c);
+      window.setClip(byName >= 0 ? byName : c.toInt());
+    }
+    if (parser.isSet(frame)) window.setFrame(parser.value(frame).toInt());
+    if (parser.isSet(bone)) {
+      const SceneInput& in = window.sceneInput();
+      for (size_t b = 0; b < in.bones.size(); ++b)
+        if (QString::fromStdString(in.bones[b].name) == parser.value(bone))
+          window.selectBone(static_cast<int>(b));
+    }
+  };
+  const QStringList positional = parser.positionalArguments();
+  if (!positional.isEmpty() && positional.front() != "default") {
+    auto once = std::make_shared<QMetaObject::Connection>();
+    *once = QObject::connect(&window, &MainWindow::modelLoaded, &app, [&, once]() {
+      QObject::disconnect(*once);
+      chooseInModel();
+    });
+    window.openFile(positional.front(), parser.values(anim));
+  } else {
+    chooseInModel();
   }
 
   if (parser.isSet(shot)) {
@@ -112,11 +160,21 @@ int runGui(int argc, char** argv) {
         app.quit();
       });
     };
-    QObject::connect(&window, &MainWindow::bakeFinished, &app, [&](bool) { take(); });
-    if (!window.isBaking()) take();
+    // The bake of the model asked for: the arm's may end while the file is read.
+    QObject::connect(&window, &MainWindow::bakeFinished, &app, [&](bool) {
+      if (!window.isImporting()) take();
+    });
+    QObject::connect(&window, &MainWindow::importFinished, &app, [&](bool ok) {
+      if (ok) return;
+      const QMessageBox* error = window.errorDialog();
+      std::fprintf(stderr, "isoskin: %s\n",
+                   error != nullptr ? error->text().toLocal8Bit().constData() : "not opened");
+      app.exit(1);
+    });
+    if (!window.isImporting() && !window.isBaking()) take();
     window.show();
-    app.exec();
-    return rc;
+    const int exit = app.exec();
+    return exit != 0 ? exit : rc;
   }
   window.show();
   return app.exec();

@@ -21,8 +21,8 @@
 #include "diagnostics_dock.h"
 #include "export_dialog.h"
 #include "export_job.h"
-#include "export_status.h"
 #include "isoskin/ui/rig_document.h"
+#include "job_status.h"
 #include "layers_dock.h"
 #include "method_bar.h"
 #include "params_dock.h"
@@ -52,12 +52,15 @@ struct MainWindow::Impl {
   TimelineDock *timeline = nullptr;
   LayersDock *layers = nullptr;
   QMenu *recentMenu = nullptr;
+  JobStatus *importStatus = nullptr;
+  JobStatus *exportStatus = nullptr;
   QPointer<QMessageBox> error;
   QPointer<ExportDialog> exportDialog;
 
   void buildUi();
   void wireViewport();
   void wireWindow();
+  void wireImport();
   void wireExport();
   void buildMenus();
   void showError(const QString &title, const QString &text);
@@ -120,12 +123,39 @@ void MainWindow::Impl::wireWindow() {
           &MainWindow::vertexHighlighted);
 }
 
+// The import's busy bar and Cancel in the status bar.
+void MainWindow::Impl::wireImport() {
+  importStatus = new JobStatus("import", "Cancel import", self);
+  self->statusBar()->addPermanentWidget(importStatus);
+  importStatus->onCancel = [this]() { doc->cancelImport(); };
+  connect(doc.get(), &RigDocument::importStarted, self, [this](const QString &path) {
+    importStatus->begin("opening " + QFileInfo(path).fileName(), true);
+  });
+  connect(doc.get(), &RigDocument::importCancelled, self, [this](const QString &path) {
+    self->statusBar()->showMessage("opening " + QFileInfo(path).fileName() +
+                                   " cancelled: the current model stays");
+  });
+  connect(doc.get(), &RigDocument::importFinished, self, [this](bool ok) {
+    importStatus->end();
+    emit self->importFinished(ok);
+  });
+}
+
 // The export job's progress and Cancel in the status bar, and its result.
 void MainWindow::Impl::wireExport() {
   exportJob = std::make_unique<ExportJob>();
-  self->statusBar()->addPermanentWidget(new ExportStatus(*exportJob, self));
+  exportStatus = new JobStatus("export", "Cancel export", self);
+  self->statusBar()->addPermanentWidget(exportStatus);
+  exportStatus->onCancel = [this]() { exportJob->cancel(); };
+  connect(exportJob.get(), &ExportJob::started, self,
+          [this]() { exportStatus->begin("exporting", false); });
+  connect(exportJob.get(), &ExportJob::progressChanged, self, [this](int percent) {
+    exportStatus->setPercent(percent);
+    if (exportJob->isCancelling()) exportStatus->showCancelling();
+  });
   connect(exportJob.get(), &ExportJob::finished, self,
           [this](const ExportResult &result) {
+            exportStatus->end();
             const QString message = exportSummary(result);
             if (result.status == ExportResult::Status::Failed)
               showError("Export failed", message);
@@ -156,6 +186,7 @@ void MainWindow::Impl::buildUi() {
   layers->hide();
   self->addToolBar(new MethodBar(*doc, self));
   wireWindow();
+  wireImport();
   wireExport();
   self->setAcceptDrops(true);
   self->statusBar()->showMessage("ready");
@@ -250,12 +281,20 @@ MainWindow::~MainWindow() = default;
 
 RigDocument &MainWindow::document() const { return *impl_->doc; }
 
-bool MainWindow::openFile(const QString &path, const QStringList &anims) {
-  return impl_->doc->open(path, anims);
+void MainWindow::openFile(const QString &path, const QStringList &anims) {
+  impl_->doc->open(path, anims);
 }
 
 void MainWindow::openDefaultRig() {
   impl_->doc->open(RigDocument::kDefaultModel);
+}
+
+bool MainWindow::isImporting() const { return impl_->doc->isImporting(); }
+
+void MainWindow::cancelImport() {
+  if (!isImporting()) return;
+  impl_->importStatus->showCancelling();
+  impl_->doc->cancelImport();
 }
 
 QString MainWindow::modelPath() const { return impl_->doc->modelPath(); }

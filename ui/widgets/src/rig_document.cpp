@@ -3,11 +3,9 @@
 #include <map>
 #include <stdexcept>
 
-#include <QFileInfo>
 #include <QSettings>
 
 #include "document_pose.h"
-#include "isoskin/rig/rig_import.h"
 #include "rig_document_impl.h"
 
 namespace isoskin::ui {
@@ -91,6 +89,8 @@ void RigDocument::Impl::loadSettings() {
 
 RigDocument::RigDocument(QObject* parent) : QObject(parent), impl_(std::make_unique<Impl>()) {
   impl_->self = this;
+  connect(&impl_->importJob, &ImportJob::finished, this,
+          [this](const ImportResult& r) { impl_->importDone(r); });
   impl_->loadSettings();
   impl_->progressTimer.setInterval(100);
   connect(&impl_->progressTimer, &QTimer::timeout, this, [this]() { impl_->pollProgress(); });
@@ -114,52 +114,6 @@ void RigDocument::saveSettings() const {
   s.setValue("view/method", impl_->method);
   s.setValue("timeline/fps", impl_->fps);
   s.setValue("params/json", QString::fromStdString(paramsToJson(impl_->params)));
-}
-
-bool RigDocument::open(const QString& file, const QStringList& animFiles) {
-  Impl& d = *impl_;
-  std::shared_ptr<Rig> loaded;
-  try {
-    ImportReport report;
-    std::vector<std::string> animPaths;
-    for (const QString& a : animFiles)
-      animPaths.push_back(a.toStdString());
-    loaded = std::make_shared<Rig>(loadRig(file.toStdString(), animPaths, report));
-    validateRig(*loaded, file.toStdString());
-    if (loaded->vertexCount() == 0 || loaded->triangles.empty())
-      throw std::runtime_error("the model has no triangles to show");
-    for (const std::string& w : report.warnings)
-      emit warning(QString::fromStdString(w));
-  } catch (const std::exception& e) {
-    emit errorOccurred("Cannot open " + QFileInfo(file).fileName(),
-                       QString::fromStdString(e.what()));
-    return false;
-  }
-  if (d.watcher.isRunning()) {
-    d.progress->cancel = true;
-    d.restartWhenDone = true;
-  }
-  d.rig = loaded;
-  d.baseDeformers.clear();
-  d.path = file;
-  d.clip = d.rig->clips.empty() ? -1 : 0;
-  d.frame = 0;
-  d.rotations.clear();
-  d.selectedBone = -1;
-  d.highlighted = -1;
-  d.fields.reset();
-  d.deformer.reset();
-  d.geometry = RigFields{};
-  d.haveGeometry = false;
-  d.newModel = true;
-  d.bakeStatus = "not baked";
-  emit bakeStateChanged();
-  emit poseChanged();
-  d.updateScene();
-  emit timelineChanged();
-  if (!d.restartWhenDone) d.startBake();
-  emit modelLoaded(d.path);
-  return true;
 }
 
 QString RigDocument::path() const {

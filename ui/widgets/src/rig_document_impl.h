@@ -1,6 +1,7 @@
 #pragma once
-// The state of a RigDocument, shared by its two sources: rig_document.cpp (the model, the
-// timeline, posing and the scene) and rig_document_bake.cpp (the fields and the bake job).
+// The state of a RigDocument, shared by its sources: rig_document.cpp (the timeline, posing and
+// the scene), rig_document_import.cpp (opening a model, the import job) and
+// rig_document_bake.cpp (the fields and the bake job).
 
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <QTimer>
 
 #include "bake_job.h"
+#include "import_job.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/skinning/deformer.h"
 #include "isoskin/ui/rig_document.h"
@@ -30,6 +32,10 @@ struct RigDocument::Impl {
   int highlighted = -1;
   LayerSet layers = LayerSet::defaults();
   bool newModel = false;  // the next scene is the model's first
+
+  // The import of the next model.
+  ImportJob importJob;
+  ImportLimits importLimits;
 
   // Fields and the implicit deformer for `rig`.
   ImplicitSkinningParams params;
@@ -64,6 +70,9 @@ struct RigDocument::Impl {
   void startBake();
   void pollProgress();
   void bakeDone();
+  /// Shows the result of an import: the model in place, or the error.
+  void importDone(const ImportResult& result);
+  void install(const ImportResult& result);
   void loadSettings();
 };
 

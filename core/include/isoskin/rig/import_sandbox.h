@@ -34,6 +34,9 @@ struct ImportLimits {
 
   /// 4 GiB, or half the machine's physical memory when that is less: a desktop survives it.
   static uint64_t defaultMemoryBytes();
+  /// What --import-seconds S sets (isoskin-cli and isoskin): `cpu` CPU seconds and 1.5 times
+  /// that on the wall clock, the margin for a worker that also waits on the disk.
+  void setSeconds(double cpu);
 };
 
 /// loadRig(model, animFiles) in the worker under `limits`. The model "default" without

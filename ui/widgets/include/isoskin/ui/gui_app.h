@@ -4,10 +4,12 @@
 // main window on the given model or the built-in arm.
 //
 //   isoskin [MODEL] [--anim FILE]... [--clip C] [--frame N] [--method M] [--layers L,...]
-//           [--screenshot OUT.png [--size WxH]]
+//           [--import-memory MIB] [--import-seconds S] [--screenshot OUT.png [--size WxH]]
 //
-// --screenshot waits for the fields, writes the whole window to OUT.png and quits (the README's
-// screenshots are made so).
+// The model is read in the background under the import limits (isoskin-cli's options and
+// defaults); --clip, --frame and --bone apply once it is in place. --screenshot waits for the
+// model and its fields, writes the whole window to OUT.png and quits (the README's screenshots
+// are made so); a model that cannot be opened ends it with exit code 1.
 
 namespace isoskin::ui {
 

@@ -31,11 +31,18 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Loads a model (.gltf, .glb, .fbx, .dae, or "default" for the built-in arm) with extra
-  /// animation files, frames it and starts a bake. On failure keeps the current model, shows
-  /// an error dialog (non-blocking, errorDialog()) and returns false.
-  bool openFile(const QString& path, const QStringList& anims = {});
+  /// Opens a model (.gltf, .glb, .fbx, .dae, or "default" for the built-in arm) with extra
+  /// animation files in the background (RigDocument::open): the status bar shows a busy bar and
+  /// Cancel meanwhile; once read, the model is framed and its bake starts. On failure the current
+  /// model stays and an error dialog (non-blocking, errorDialog()) names the file. importFinished
+  /// tells the end. File > Open, Open recent and a drop come here.
+  void openFile(const QString& path, const QStringList& anims = {});
+  /// The built-in arm, in place when this returns.
   void openDefaultRig();
+  /// From openFile() until importFinished.
+  bool isImporting() const;
+  /// Stops the running import (its worker process is killed); the current model stays.
+  void cancelImport();
   /// The model shown: "arm" for the default rig, else the file's path.
   QString modelPath() const;
   QStringList recentFiles() const;
@@ -121,6 +128,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void modelLoaded(const QString& path);
+  /// An import ended: ok when its model is in place.
+  void importFinished(bool ok);
   void bakeFinished(bool ok);
   void frameChanged(int frame);
   void vertexHighlighted(int vertex);

@@ -1,10 +1,11 @@
 #pragma once
-// The rig inspector's document: what is open and what is shown of it. It holds the loaded rig,
-// its baked fields and the implicit deformer (re-fit and re-baked in a background thread), the
-// method, the layers, the clip and frame, the posing, the selected bone and highlighted vertex,
-// and the scene and corrections of the current frame. The docks and the viewport observe it
-// through its signals and change it through its setters; none of them talks to another.
-// Qt and plain data only: the bake job, the deformers and VTK stay in the .cpp files.
+// The rig inspector's document: what is open and what is shown of it. It holds the loaded rig
+// (imported in the background), its baked fields and the implicit deformer (re-fit and re-baked
+// in the background), the method, the layers, the clip and frame, the posing, the selected bone
+// and highlighted vertex, and the scene and corrections of the current frame. The docks and the
+// viewport observe it through its signals and change it through its setters; none of them talks
+// to another. Qt and plain data only: the import and bake jobs, the deformers and VTK stay in
+// the .cpp files.
 
 #include <map>
 #include <memory>
@@ -17,11 +18,11 @@
 
 #include "isoskin/base/params.h"
 #include "isoskin/implicit/correction.h"
+#include "isoskin/rig/import_sandbox.h"
 #include "isoskin/ui/scene_input.h"
 
 namespace isoskin {
 struct BakedFields;  // isoskin/fields/bone_field.h
-struct Rig;          // isoskin/rig/rig.h
 }  // namespace isoskin
 
 namespace isoskin::ui {
@@ -39,9 +40,24 @@ class RigDocument : public QObject {
   static const char* const kDefaultModel;
 
   // The model.
-  /// Loads a model (.gltf, .glb, .fbx, .dae, or kDefaultModel) with extra animation files and
-  /// starts a bake. On failure keeps the current model, emits errorOccurred and returns false.
-  bool open(const QString& path, const QStringList& anims = {});
+  /// Opens a model (.gltf, .glb, .fbx, .dae, or kDefaultModel) with extra animation files.
+  /// Files are read in the import worker process under importLimits() (isoskin/rig/
+  /// import_sandbox.h), waited for in a worker thread: importStarted now; once read,
+  /// modelLoaded (the model in place and its bake started) or errorOccurred naming the file (the
+  /// current model stays), then importFinished. Opening while an import runs replaces it (one
+  /// importFinished, for the last). The built-in arm without animation files reads no file: it
+  /// is in place when open returns (an import running is cancelled).
+  void open(const QString& path, const QStringList& anims = {});
+  /// From open() of a file until its importFinished.
+  bool isImporting() const;
+  /// The model being imported (empty when none).
+  QString importingPath() const;
+  /// Stops the running import: its worker process is killed and the current model stays.
+  void cancelImport();
+  /// The limits of the import worker: isoskin-cli's defaults, --import-memory and
+  /// --import-seconds on the GUI's command line.
+  void setImportLimits(const ImportLimits& limits);
+  ImportLimits importLimits() const;
   /// The path given to open() (kDefaultModel for the arm); empty before the first model.
   QString path() const;
   /// The model shown: "arm" for the default rig, else the file's path.
@@ -126,6 +142,13 @@ class RigDocument : public QObject {
   void saveSettings() const;
 
  signals:
+  /// An import of `path` began (or replaced the one running).
+  void importStarted(const QString& path);
+  /// The import of `path` was cancelled (before importFinished(false)).
+  void importCancelled(const QString& path);
+  /// The import ended: ok when its model is in place (after modelLoaded), false when it failed
+  /// (after errorOccurred) or was cancelled (after importCancelled).
+  void importFinished(bool ok);
   /// A new model is in place, its scene shown and its bake started.
   void modelLoaded(const QString& path);
   /// The scene (and corrections) changed; `newModel` for the first scene of a model.
