@@ -1,6 +1,5 @@
 // QtTest of the rig inspector under churn: 30 shared models opened one after another (every third
-// one dropped on the window), the first 20 with a re-bake started and cancelled, the last 10
-// baked to the end. What one model leaves behind when the next replaces it (its rig, scene,
+// one dropped on the window), each baked, and on 20 of them a re-bake started and cancelled. What one model leaves behind when the next replaces it (its rig, scene,
 // fields, deformers, VTK pipelines, the import's buffers) must be freed: after the first model,
 // the resident memory grows by at most 50 MB. A coarse bake keeps it quick.
 
@@ -34,6 +33,13 @@ double residentMB() {
     std::fclose(f);
   }
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+// Resident MB once the inspector is idle: it gives freed memory back to the system a moment
+// after a model or its fields are replaced (freed_memory.h), not in the middle of a change.
+double idleResidentMB() {
+  QTest::qWait(1000);
+  return residentMB();
 }
 
 // The shared model files the inspector can open: those the importer reads into a rig with
@@ -92,6 +98,9 @@ class ChurnTest : public QObject {
     coarse.sampling.perBone = 20;
     w.setParams(coarse);
     QVERIFY(waitForBake(w));
+    isoskin::ImplicitSkinningParams fine = coarse;  // seconds of work: time enough to cancel
+    fine.field.resolution = 256;
+    fine.sampling.perBone = 400;
 
     double afterFirst = 0.0;
     int cancelled = 0;
@@ -106,22 +115,28 @@ class ChurnTest : public QObject {
       QVERIFY2(opened, qPrintable(file + ": " +
                                   (w.errorDialog() ? w.errorDialog()->text() : QString("no error"))));
       QCOMPARE(w.modelPath(), file);
-      if (i >= 1 && i <= 20) {
-        QVERIFY(w.isBaking());  // the model's own bake, restarted and cancelled
-        w.rebake();
-        w.cancelBake();
+      QVERIFY2(!w.isBaking() || waitForBake(w), qPrintable(file));  // a model may have no field
+      QVERIFY2(!w.bakeStatus().startsWith("failed"), qPrintable(w.bakeStatus()));
+      // A re-bake from scratch, as a change of the resolution asks, cancelled at once; then
+      // back to the coarse fields, which are kept (only the deformer is made again). A model
+      // without fields bakes in no time, too soon to cancel.
+      if (i >= 1 && cancelled < 20 && w.hasFields()) {
         QSignalSpy done(&w, &MainWindow::bakeFinished);
-        QVERIFY(!w.isBaking() || done.wait(60000));
+        w.setParams(fine);
+        QVERIFY(w.isBaking());
+        w.cancelBake();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(done.front().at(0).toBool(), false);
         QCOMPARE(w.bakeStatus(), QString("cancelled"));
+        QVERIFY(w.hasFields());
         ++cancelled;
-      } else {
-        QVERIFY2(waitForBake(w), qPrintable(file));
-        QVERIFY2(!w.bakeStatus().startsWith("failed"), qPrintable(w.bakeStatus()));
+        w.setParams(coarse);
+        QVERIFY(waitForBake(w));
       }
-      if (i == 0) afterFirst = residentMB();
+      if (i == 0) afterFirst = idleResidentMB();
     }
     QCOMPARE(cancelled, 20);
-    const double atEnd = residentMB();
+    const double atEnd = idleResidentMB();
     qInfo("resident memory: %.1f MB after the first model, %.1f MB after 30 (growth %.1f MB)",
           afterFirst, atEnd, atEnd - afterFirst);
     QVERIFY2(atEnd - afterFirst <= 50.0,

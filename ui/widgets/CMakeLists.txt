@@ -18,6 +18,8 @@ add_library(isoskin_widgets STATIC
   src/export_dialog.cpp
   src/export_job.h
   src/export_job.cpp
+  src/freed_memory.h
+  src/freed_memory.cpp
   src/gui_app.cpp
   src/import_job.h
   src/import_job.cpp

@@ -6,6 +6,7 @@
 #include <QSettings>
 
 #include "document_pose.h"
+#include "freed_memory.h"
 #include "rig_document_impl.h"
 
 namespace isoskin::ui {
@@ -93,6 +94,9 @@ RigDocument::RigDocument(QObject* parent) : QObject(parent), impl_(std::make_uni
           [this](const ImportResult& r) { impl_->importDone(r); });
   impl_->loadSettings();
   impl_->progressTimer.setInterval(100);
+  impl_->trimSoon.setSingleShot(true);
+  impl_->trimSoon.setInterval(300);
+  connect(&impl_->trimSoon, &QTimer::timeout, this, &returnFreedMemory);
   connect(&impl_->progressTimer, &QTimer::timeout, this, [this]() { impl_->pollProgress(); });
   connect(&impl_->watcher, &QFutureWatcher<BakeResult>::finished, this,
           [this]() { impl_->bakeDone(); });

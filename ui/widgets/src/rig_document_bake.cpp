@@ -68,6 +68,7 @@ void RigDocument::Impl::bakeDone() {
     if (current) error = QString::fromStdString(r.error);
   }
   baking = false;
+  trimSoon.start();  // the fields replaced, or the cancelled bake's buffers
   emit self->bakeStateChanged();
   if (!error.isEmpty()) emit self->errorOccurred("The bake failed", error);
   if (restartWhenDone) {

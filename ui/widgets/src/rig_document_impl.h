@@ -57,6 +57,10 @@ struct RigDocument::Impl {
   bool restartWhenDone = false;
   bool baking = false;  // from startBake until bakeDone has taken the result
   QTimer progressTimer;
+  // Returns the freed memory to the system (freed_memory.h) once a model or its fields have
+  // been replaced and the worker threads have let go of their copies: a burst of changes
+  // trims once.
+  QTimer trimSoon;
 
   // What is shown.
   SceneInput shown;

@@ -22,6 +22,7 @@ void RigDocument::Impl::importDone(const ImportResult& r) {
     for (const std::string& w : r.warnings)
       emit self->warning(QString::fromStdString(w));
     install(r);
+    trimSoon.start();  // the model replaced
   } else if (r.status == ImportResult::Status::Failed) {
     emit self->errorOccurred("Cannot open " + QFileInfo(r.path).fileName(),
                              QString::fromStdString(r.error));
