@@ -51,8 +51,7 @@ void addImportLimitOptions(CLI::App& app) {
          "Memory a model import may take, MiB (default: 4096, or half the RAM when less)")
       ->check(CLI::Range(16.0, 1048576.0));
   app.add_option_function<double>(
-         "--import-seconds",
-         [](double s) { gImportLimits.setSeconds(s); },
+         "--import-seconds", [](double s) { gImportLimits.setSeconds(s); },
          "CPU seconds a model import may take (wall clock: 1.5 times that; default 120)")
       ->check(CLI::Range(1.0, 86400.0));
 }

@@ -1,18 +1,19 @@
 // QtTest of the rig inspector under churn: 30 shared models opened one after another (every third
-// one dropped on the window), each baked, and on 20 of them a re-bake started and cancelled. What one model leaves behind when the next replaces it (its rig, scene,
-// fields, deformers, VTK pipelines, the import's buffers) must be freed: after the first model,
-// the resident memory grows by at most 50 MB. A coarse bake keeps it quick.
+// one dropped on the window), each baked, and on 20 of them a re-bake started and cancelled. What
+// one model leaves behind when the next replaces it (its rig, scene, fields, deformers, VTK
+// pipelines, the import's buffers) must be freed: after the first model, the resident memory grows
+// by at most 50 MB. A coarse bake keeps it quick.
 
 #include <algorithm>
 #include <cstdio>
 
+#include <unistd.h>
 #include <QDirIterator>
 #include <QDropEvent>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QUrl>
 #include <QtTest/QtTest>
-#include <unistd.h>
 
 #include "gui_test_support.h"
 #include "isoskin/rig/import_sandbox.h"
@@ -90,9 +91,7 @@ class ChurnTest : public QObject {
     QVERIFY2(models.size() >= 3, qPrintable(models.join(", ")));
 
     MainWindow w;
-    w.resize(1200, 800);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(isoskin::test::showWindow(w));
     isoskin::ImplicitSkinningParams coarse = w.params();
     coarse.field.resolution = 16;
     coarse.sampling.perBone = 20;
@@ -112,8 +111,9 @@ class ChurnTest : public QObject {
         w.openFile(file);
       QVERIFY2(w.isImporting(), qPrintable(file));
       const bool opened = waitForImport(w);
-      QVERIFY2(opened, qPrintable(file + ": " +
-                                  (w.errorDialog() ? w.errorDialog()->text() : QString("no error"))));
+      QVERIFY2(opened,
+               qPrintable(file + ": " +
+                          (w.errorDialog() ? w.errorDialog()->text() : QString("no error"))));
       QCOMPARE(w.modelPath(), file);
       QVERIFY2(!w.isBaking() || waitForBake(w), qPrintable(file));  // a model may have no field
       QVERIFY2(!w.bakeStatus().startsWith("failed"), qPrintable(w.bakeStatus()));

@@ -142,9 +142,7 @@ class ExportTest : public QObject {
     QVERIFY(QDir().mkpath(dir));
     QSettings().remove("export");  // no last export's folder and format
     w = std::make_unique<MainWindow>();
-    w->resize(1200, 800);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    QVERIFY(isoskin::test::showWindow(*w));
     QVERIFY(waitForBake(*w));
     QVERIFY(w->hasFields());
     w->setMethod("implicit");

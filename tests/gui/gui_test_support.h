@@ -1,9 +1,13 @@
 #pragma once
-// What the GUI tests share: their work folder, waiting for an import or a bake, and main().
+// What the GUI tests share: their work folder, showing and closing the window, waiting for an
+// import or a bake, and main().
+
+#include <memory>
 
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QtTest/QtTest>
 
@@ -16,6 +20,19 @@ namespace isoskin::test {
 inline QString workDir() {
   const QByteArray w = qgetenv("ISOSKIN_TEST_WORK");
   return w.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(w);
+}
+
+/// Shows `w` at 1200 x 800; true once it is on the screen.
+inline bool showWindow(ui::MainWindow& w) {
+  w.resize(1200, 800);
+  w.show();
+  return QTest::qWaitForWindowExposed(&w);
+}
+
+/// Closes the error dialog a test left open, then the window.
+inline void closeWindow(std::unique_ptr<ui::MainWindow>& w) {
+  if (w && w->errorDialog() != nullptr) w->errorDialog()->close();
+  w.reset();
 }
 
 /// Waits up to `ms` for a running bake to end; true when none runs then. Without a bake

@@ -94,14 +94,9 @@ class ImportTest : public QObject {
   }
   void init() {
     w = std::make_unique<MainWindow>();
-    w->resize(1200, 800);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    QVERIFY(isoskin::test::showWindow(*w));
   }
-  void cleanup() {
-    if (w && w->errorDialog() != nullptr) w->errorDialog()->close();
-    w.reset();
-  }
+  void cleanup() { isoskin::test::closeWindow(w); }
 
   void theLimitsAreTheCommandLinesDefaults() {
     const ImportLimits got = w->document().importLimits();
@@ -117,7 +112,8 @@ class ImportTest : public QObject {
   void theUiRunsWhileAFileIsRead() {
     const std::string real = isoskin::importWorkerPath();
     QVERIFY(!real.empty());
-    StandInWorker slow("slow_worker", "sleep 1.5\nexec '" + QString::fromStdString(real) + "' \"$@\"");
+    StandInWorker slow("slow_worker",
+                       "sleep 1.5\nexec '" + QString::fromStdString(real) + "' \"$@\"");
     QSignalSpy loaded(w.get(), &MainWindow::modelLoaded);
     int ticks = 0;
     QTimer tick;
@@ -180,7 +176,8 @@ class ImportTest : public QObject {
   // A second file opened while the first is read replaces it: one import, the second model.
   void openingAgainReplacesTheRunningImport() {
     const std::string real = isoskin::importWorkerPath();
-    StandInWorker slow("slow_worker", "sleep 1\nexec '" + QString::fromStdString(real) + "' \"$@\"");
+    StandInWorker slow("slow_worker",
+                       "sleep 1\nexec '" + QString::fromStdString(real) + "' \"$@\"");
     const QString other = workDir() + "/other.gltf";
     QVERIFY(QFile::copy(model, other) || QFile::exists(other));
     QSignalSpy finished(w.get(), &MainWindow::importFinished);

@@ -82,14 +82,9 @@ class MainWindowTest : public QObject {
  private slots:
   void init() {
     w = std::make_unique<MainWindow>();
-    w->resize(1200, 800);
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+    QVERIFY(isoskin::test::showWindow(*w));
   }
-  void cleanup() {
-    if (w && w->errorDialog() != nullptr) w->errorDialog()->close();
-    w.reset();
-  }
+  void cleanup() { isoskin::test::closeWindow(w); }
 
   void opensOnTheDefaultRig() {
     QCOMPARE(w->modelPath(), QString("arm"));

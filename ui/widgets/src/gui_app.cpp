@@ -75,11 +75,11 @@ int runGui(int argc, char** argv) {
                                 "OUT.png");
   const QCommandLineOption size("size", "Window size for --screenshot.", "WxH", "1280x800");
   const QCommandLineOption importMemory(
-      "import-memory", "Memory a model import may take, MiB (default: 4096, or half the RAM when less).",
-      "MIB");
+      "import-memory",
+      "Memory a model import may take, MiB (default: 4096, or half the RAM when less).", "MIB");
   const QCommandLineOption importSeconds(
-      "import-seconds", "CPU seconds a model import may take (wall clock: 1.5 times that; default 120).",
-      "S");
+      "import-seconds",
+      "CPU seconds a model import may take (wall clock: 1.5 times that; default 120).", "S");
   for (const QCommandLineOption& o :
        {anim, clip, frame, method, layers, bone, shot, size, importMemory, importSeconds})
     parser.addOption(o);

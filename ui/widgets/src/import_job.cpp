@@ -19,7 +19,8 @@ ImportResult runImport(const ImportRequest& request, Progress& progress) {
     for (const QString& a : request.anims)
       anims.push_back(a.toStdString());
     ImportReport report;
-    auto rig = std::make_shared<Rig>(loadRigIsolated(file, anims, report, request.limits, progress));
+    auto rig =
+        std::make_shared<Rig>(loadRigIsolated(file, anims, report, request.limits, progress));
     validateRig(*rig, file);
     if (rig->vertexCount() == 0 || rig->triangles.empty())
       throw InputError(file, "the model has no triangles to show");

@@ -35,25 +35,25 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 
-} // namespace
+}  // namespace
 
 struct MainWindow::Impl {
-  MainWindow *self = nullptr;
+  MainWindow* self = nullptr;
   // Destroyed first (waiting for a running bake), before the widgets that
   // observe it.
   std::unique_ptr<RigDocument> doc;
   // Cancels and waits for a running export when destroyed.
   std::unique_ptr<ExportJob> exportJob;
 
-  Viewport *viewport = nullptr;
-  BonesDock *bones = nullptr;
-  ParamsDock *params = nullptr;
-  DiagnosticsDock *diagnostics = nullptr;
-  TimelineDock *timeline = nullptr;
-  LayersDock *layers = nullptr;
-  QMenu *recentMenu = nullptr;
-  JobStatus *importStatus = nullptr;
-  JobStatus *exportStatus = nullptr;
+  Viewport* viewport = nullptr;
+  BonesDock* bones = nullptr;
+  ParamsDock* params = nullptr;
+  DiagnosticsDock* diagnostics = nullptr;
+  TimelineDock* timeline = nullptr;
+  LayersDock* layers = nullptr;
+  QMenu* recentMenu = nullptr;
+  JobStatus* importStatus = nullptr;
+  JobStatus* exportStatus = nullptr;
   QPointer<QMessageBox> error;
   QPointer<ExportDialog> exportDialog;
 
@@ -63,8 +63,8 @@ struct MainWindow::Impl {
   void wireImport();
   void wireExport();
   void buildMenus();
-  void showError(const QString &title, const QString &text);
-  void addRecent(const QString &file);
+  void showError(const QString& title, const QString& text);
+  void addRecent(const QString& file);
   void refreshRecentMenu();
 };
 
@@ -73,7 +73,7 @@ struct MainWindow::Impl {
 void MainWindow::Impl::wireViewport() {
   viewport->onVertexPicked = [this](int v) { doc->highlightVertex(v); };
   connect(doc.get(), &RigDocument::sceneChanged, self, [this](bool newModel) {
-    Scene &scene = viewport->scene();
+    Scene& scene = viewport->scene();
     scene.setInput(doc->sceneInput());
     scene.setLayers(doc->layers());
     if (newModel)
@@ -98,29 +98,20 @@ void MainWindow::Impl::wireViewport() {
 
 // The title, recent files, warnings and errors, and the window's own signals.
 void MainWindow::Impl::wireWindow() {
-  connect(doc.get(), &RigDocument::warning, self, [this](const QString &w) {
-    self->statusBar()->showMessage("warning: " + w);
-  });
+  connect(doc.get(), &RigDocument::warning, self,
+          [this](const QString& w) { self->statusBar()->showMessage("warning: " + w); });
   connect(doc.get(), &RigDocument::errorOccurred, self,
-          [this](const QString &title, const QString &text) {
-            showError(title, text);
-          });
-  connect(doc.get(), &RigDocument::modelLoaded, self,
-          [this](const QString &path) {
-            const bool arm = path == RigDocument::kDefaultModel;
-            self->setWindowTitle(QString("isoskin - %1")
-                                     .arg(arm ? QString("default arm")
-                                              : QFileInfo(path).fileName()));
-            if (!arm)
-              addRecent(path);
-          });
+          [this](const QString& title, const QString& text) { showError(title, text); });
+  connect(doc.get(), &RigDocument::modelLoaded, self, [this](const QString& path) {
+    const bool arm = path == RigDocument::kDefaultModel;
+    self->setWindowTitle(
+        QString("isoskin - %1").arg(arm ? QString("default arm") : QFileInfo(path).fileName()));
+    if (!arm) addRecent(path);
+  });
   connect(doc.get(), &RigDocument::modelLoaded, self, &MainWindow::modelLoaded);
-  connect(doc.get(), &RigDocument::bakeFinished, self,
-          &MainWindow::bakeFinished);
-  connect(doc.get(), &RigDocument::frameChanged, self,
-          &MainWindow::frameChanged);
-  connect(doc.get(), &RigDocument::vertexHighlighted, self,
-          &MainWindow::vertexHighlighted);
+  connect(doc.get(), &RigDocument::bakeFinished, self, &MainWindow::bakeFinished);
+  connect(doc.get(), &RigDocument::frameChanged, self, &MainWindow::frameChanged);
+  connect(doc.get(), &RigDocument::vertexHighlighted, self, &MainWindow::vertexHighlighted);
 }
 
 // The import's busy bar and Cancel in the status bar.
@@ -128,10 +119,10 @@ void MainWindow::Impl::wireImport() {
   importStatus = new JobStatus("import", "Cancel import", self);
   self->statusBar()->addPermanentWidget(importStatus);
   importStatus->onCancel = [this]() { doc->cancelImport(); };
-  connect(doc.get(), &RigDocument::importStarted, self, [this](const QString &path) {
+  connect(doc.get(), &RigDocument::importStarted, self, [this](const QString& path) {
     importStatus->begin("opening " + QFileInfo(path).fileName(), true);
   });
-  connect(doc.get(), &RigDocument::importCancelled, self, [this](const QString &path) {
+  connect(doc.get(), &RigDocument::importCancelled, self, [this](const QString& path) {
     self->statusBar()->showMessage("opening " + QFileInfo(path).fileName() +
                                    " cancelled: the current model stays");
   });
@@ -153,17 +144,15 @@ void MainWindow::Impl::wireExport() {
     exportStatus->setPercent(percent);
     if (exportJob->isCancelling()) exportStatus->showCancelling();
   });
-  connect(exportJob.get(), &ExportJob::finished, self,
-          [this](const ExportResult &result) {
-            exportStatus->end();
-            const QString message = exportSummary(result);
-            if (result.status == ExportResult::Status::Failed)
-              showError("Export failed", message);
-            else
-              self->statusBar()->showMessage(message);
-            emit self->exportFinished(
-                result.status == ExportResult::Status::Done, message);
-          });
+  connect(exportJob.get(), &ExportJob::finished, self, [this](const ExportResult& result) {
+    exportStatus->end();
+    const QString message = exportSummary(result);
+    if (result.status == ExportResult::Status::Failed)
+      showError("Export failed", message);
+    else
+      self->statusBar()->showMessage(message);
+    emit self->exportFinished(result.status == ExportResult::Status::Done, message);
+  });
 }
 
 void MainWindow::Impl::buildUi() {
@@ -193,55 +182,50 @@ void MainWindow::Impl::buildUi() {
 }
 
 void MainWindow::Impl::buildMenus() {
-  QMenu *file = self->menuBar()->addMenu("&File");
-  QAction *open = file->addAction("&Open...", self, [this]() {
-    const QString f = QFileDialog::getOpenFileName(
-        self, "Open a rigged model", QString(),
-        "Rigged models (*.gltf *.glb *.fbx *.dae);;All files (*)");
-    if (!f.isEmpty())
-      self->openFile(f);
+  QMenu* file = self->menuBar()->addMenu("&File");
+  QAction* open = file->addAction("&Open...", self, [this]() {
+    const QString f =
+        QFileDialog::getOpenFileName(self, "Open a rigged model", QString(),
+                                     "Rigged models (*.gltf *.glb *.fbx *.dae);;All files (*)");
+    if (!f.isEmpty()) self->openFile(f);
   });
   open->setShortcut(QKeySequence::Open);
-  file->addAction("Open the &default arm", self,
-                  [this]() { self->openDefaultRig(); });
+  file->addAction("Open the &default arm", self, [this]() { self->openDefaultRig(); });
   recentMenu = file->addMenu("Open &recent");
   file->addSeparator();
-  QAction *exportAction = file->addAction("&Export animation...", self,
-                                          [this]() { self->showExportDialog(); });
+  QAction* exportAction =
+      file->addAction("&Export animation...", self, [this]() { self->showExportDialog(); });
   exportAction->setObjectName("exportAction");
   exportAction->setShortcut(QKeySequence("Ctrl+E"));
   file->addSeparator();
-  QAction *quit = file->addAction("&Quit", self, [this]() { self->close(); });
+  QAction* quit = file->addAction("&Quit", self, [this]() { self->close(); });
   quit->setShortcut(QKeySequence::Quit);
 
-  QMenu *view = self->menuBar()->addMenu("&Layers");
+  QMenu* view = self->menuBar()->addMenu("&Layers");
   for (size_t l = 0; l < kLayerCount; ++l)
     view->addAction(layers->action(static_cast<Layer>(l)));
   view->addSeparator();
-  QAction *reset = view->addAction("&Frame the model", self,
-                                   [this]() { self->frameModel(); });
+  QAction* reset = view->addAction("&Frame the model", self, [this]() { self->frameModel(); });
   reset->setShortcut(QKeySequence("Ctrl+R"));
-  QAction *playAction = view->addAction(
-      "&Play / pause", self, [this]() { timeline->togglePlaying(); });
+  QAction* playAction =
+      view->addAction("&Play / pause", self, [this]() { timeline->togglePlaying(); });
   playAction->setShortcut(QKeySequence("Ctrl+P"));
 
-  QMenu *windows = self->menuBar()->addMenu("&Panels");
-  for (QDockWidget *d : self->findChildren<QDockWidget *>())
+  QMenu* windows = self->menuBar()->addMenu("&Panels");
+  for (QDockWidget* d : self->findChildren<QDockWidget*>())
     windows->addAction(d->toggleViewAction());
   refreshRecentMenu();
 }
 
-void MainWindow::Impl::showError(const QString &title, const QString &text) {
-  if (error != nullptr)
-    error->close();
-  error = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok,
-                          self);
+void MainWindow::Impl::showError(const QString& title, const QString& text) {
+  if (error != nullptr) error->close();
+  error = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, self);
   error->setAttribute(Qt::WA_DeleteOnClose);
   error->open();
   self->statusBar()->showMessage(title + ": " + text);
 }
 
-void MainWindow::Impl::addRecent(const QString &file) {
+void MainWindow::Impl::addRecent(const QString& file) {
   QSettings settings;
   QStringList recent = settings.value("recentFiles").toStringList();
   const QString abs = QFileInfo(file).absoluteFilePath();
@@ -254,17 +238,15 @@ void MainWindow::Impl::addRecent(const QString &file) {
 }
 
 void MainWindow::Impl::refreshRecentMenu() {
-  if (recentMenu == nullptr)
-    return;
+  if (recentMenu == nullptr) return;
   recentMenu->clear();
   const QStringList recent = QSettings().value("recentFiles").toStringList();
-  for (const QString &f : recent)
+  for (const QString& f : recent)
     recentMenu->addAction(f, self, [this, f]() { self->openFile(f); });
   recentMenu->setEnabled(!recent.isEmpty());
 }
 
-MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent), impl_(std::make_unique<Impl>()) {
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), impl_(std::make_unique<Impl>()) {
   impl_->self = this;
   setObjectName("isoskinMainWindow");
   resize(1280, 800);
@@ -279,9 +261,11 @@ MainWindow::MainWindow(QWidget *parent)
 
 MainWindow::~MainWindow() = default;
 
-RigDocument &MainWindow::document() const { return *impl_->doc; }
+RigDocument& MainWindow::document() const {
+  return *impl_->doc;
+}
 
-void MainWindow::openFile(const QString &path, const QStringList &anims) {
+void MainWindow::openFile(const QString& path, const QStringList& anims) {
   impl_->doc->open(path, anims);
 }
 
@@ -289,7 +273,9 @@ void MainWindow::openDefaultRig() {
   impl_->doc->open(RigDocument::kDefaultModel);
 }
 
-bool MainWindow::isImporting() const { return impl_->doc->isImporting(); }
+bool MainWindow::isImporting() const {
+  return impl_->doc->isImporting();
+}
 
 void MainWindow::cancelImport() {
   if (!isImporting()) return;
@@ -297,53 +283,85 @@ void MainWindow::cancelImport() {
   impl_->doc->cancelImport();
 }
 
-QString MainWindow::modelPath() const { return impl_->doc->modelPath(); }
+QString MainWindow::modelPath() const {
+  return impl_->doc->modelPath();
+}
 
 QStringList MainWindow::recentFiles() const {
   return QSettings().value("recentFiles").toStringList();
 }
 
-QStringList MainWindow::methods() { return RigDocument::methods(); }
+QStringList MainWindow::methods() {
+  return RigDocument::methods();
+}
 
-void MainWindow::setMethod(const QString &method) {
+void MainWindow::setMethod(const QString& method) {
   impl_->doc->setMethod(method);
 }
 
-QString MainWindow::method() const { return impl_->doc->method(); }
+QString MainWindow::method() const {
+  return impl_->doc->method();
+}
 
-QAction *MainWindow::layerAction(Layer layer) const {
+QAction* MainWindow::layerAction(Layer layer) const {
   return impl_->layers->action(layer);
 }
 
-LayerSet MainWindow::layers() const { return impl_->doc->layers(); }
+LayerSet MainWindow::layers() const {
+  return impl_->doc->layers();
+}
 
-QStringList MainWindow::clips() const { return impl_->doc->clips(); }
+QStringList MainWindow::clips() const {
+  return impl_->doc->clips();
+}
 
-void MainWindow::setClip(int clip) { impl_->doc->setClip(clip); }
+void MainWindow::setClip(int clip) {
+  impl_->doc->setClip(clip);
+}
 
-int MainWindow::clip() const { return impl_->doc->clip(); }
+int MainWindow::clip() const {
+  return impl_->doc->clip();
+}
 
-int MainWindow::frameCount() const { return impl_->doc->frameCount(); }
+int MainWindow::frameCount() const {
+  return impl_->doc->frameCount();
+}
 
-void MainWindow::setFrame(int frame) { impl_->doc->setFrame(frame); }
+void MainWindow::setFrame(int frame) {
+  impl_->doc->setFrame(frame);
+}
 
-int MainWindow::frame() const { return impl_->doc->frame(); }
+int MainWindow::frame() const {
+  return impl_->doc->frame();
+}
 
-void MainWindow::setFps(double fps) { impl_->doc->setFps(fps); }
+void MainWindow::setFps(double fps) {
+  impl_->doc->setFps(fps);
+}
 
-void MainWindow::play() { impl_->timeline->play(); }
+void MainWindow::play() {
+  impl_->timeline->play();
+}
 
-void MainWindow::pause() { impl_->timeline->pause(); }
+void MainWindow::pause() {
+  impl_->timeline->pause();
+}
 
-bool MainWindow::isPlaying() const { return impl_->timeline->isPlaying(); }
+bool MainWindow::isPlaying() const {
+  return impl_->timeline->isPlaying();
+}
 
 void MainWindow::setJointRotation(int joint, float rx, float ry, float rz) {
   impl_->doc->setJointRotation(joint, rx, ry, rz);
 }
 
-void MainWindow::selectBone(int bone) { impl_->doc->selectBone(bone); }
+void MainWindow::selectBone(int bone) {
+  impl_->doc->selectBone(bone);
+}
 
-int MainWindow::selectedBone() const { return impl_->doc->selectedBone(); }
+int MainWindow::selectedBone() const {
+  return impl_->doc->selectedBone();
+}
 
 void MainWindow::highlightVertex(int vertex) {
   impl_->doc->highlightVertex(vertex);
@@ -353,7 +371,7 @@ int MainWindow::highlightedVertex() const {
   return impl_->doc->highlightedVertex();
 }
 
-void MainWindow::setParams(const ImplicitSkinningParams &params) {
+void MainWindow::setParams(const ImplicitSkinningParams& params) {
   impl_->doc->setParams(params);
 }
 
@@ -361,21 +379,31 @@ ImplicitSkinningParams MainWindow::params() const {
   return impl_->doc->params();
 }
 
-void MainWindow::rebake() { impl_->doc->rebake(); }
+void MainWindow::rebake() {
+  impl_->doc->rebake();
+}
 
-void MainWindow::cancelBake() { impl_->doc->cancelBake(); }
+void MainWindow::cancelBake() {
+  impl_->doc->cancelBake();
+}
 
-bool MainWindow::isBaking() const { return impl_->doc->isBaking(); }
+bool MainWindow::isBaking() const {
+  return impl_->doc->isBaking();
+}
 
-bool MainWindow::hasFields() const { return impl_->doc->hasFields(); }
+bool MainWindow::hasFields() const {
+  return impl_->doc->hasFields();
+}
 
-QString MainWindow::bakeStatus() const { return impl_->doc->bakeStatus(); }
+QString MainWindow::bakeStatus() const {
+  return impl_->doc->bakeStatus();
+}
 
-const SceneInput &MainWindow::sceneInput() const {
+const SceneInput& MainWindow::sceneInput() const {
   return impl_->doc->sceneInput();
 }
 
-const std::vector<Correction> &MainWindow::corrections() const {
+const std::vector<Correction>& MainWindow::corrections() const {
   return impl_->doc->corrections();
 }
 
@@ -388,9 +416,13 @@ QImage MainWindow::chartImage() {
   return impl_->diagnostics->chart()->grabImage();
 }
 
-QWidget *MainWindow::viewportWidget() const { return impl_->viewport; }
+QWidget* MainWindow::viewportWidget() const {
+  return impl_->viewport;
+}
 
-QWidget *MainWindow::chartWidget() const { return impl_->diagnostics->chart(); }
+QWidget* MainWindow::chartWidget() const {
+  return impl_->diagnostics->chart();
+}
 
 QPoint MainWindow::vertexPosition(int vertex) {
   return impl_->viewport->vertexPosition(vertex);
@@ -400,49 +432,52 @@ QPoint MainWindow::barPosition(int vertex) {
   return impl_->diagnostics->chart()->barPosition(vertex);
 }
 
-QMessageBox *MainWindow::errorDialog() const { return impl_->error; }
+QMessageBox* MainWindow::errorDialog() const {
+  return impl_->error;
+}
 
 void MainWindow::showExportDialog() {
   if (impl_->exportDialog != nullptr) {
     impl_->exportDialog->raise();
     return;
   }
-  auto *dialog = new ExportDialog(*impl_->doc, this);
+  auto* dialog = new ExportDialog(*impl_->doc, this);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  dialog->onExport = [this](const AnimationExport &what) {
-    return exportAnimation(what);
-  };
+  dialog->onExport = [this](const AnimationExport& what) { return exportAnimation(what); };
   impl_->exportDialog = dialog;
   dialog->open();
 }
 
-QDialog *MainWindow::exportDialog() const { return impl_->exportDialog; }
+QDialog* MainWindow::exportDialog() const {
+  return impl_->exportDialog;
+}
 
-bool MainWindow::exportAnimation(const AnimationExport &what) {
+bool MainWindow::exportAnimation(const AnimationExport& what) {
   try {
     if (impl_->exportJob->isRunning())
-      throw std::runtime_error(
-          "an export is running: wait for it or cancel it");
+      throw std::runtime_error("an export is running: wait for it or cancel it");
     return impl_->exportJob->start(makeExportRequest(*impl_->doc, what));
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     impl_->showError("Cannot export", QString::fromStdString(e.what()));
     return false;
   }
 }
 
-void MainWindow::cancelExport() { impl_->exportJob->cancel(); }
-
-bool MainWindow::isExporting() const { return impl_->exportJob->isRunning(); }
-
-void MainWindow::dragEnterEvent(QDragEnterEvent *event) {
-  if (event->mimeData()->hasUrls())
-    event->acceptProposedAction();
+void MainWindow::cancelExport() {
+  impl_->exportJob->cancel();
 }
 
-void MainWindow::dropEvent(QDropEvent *event) {
+bool MainWindow::isExporting() const {
+  return impl_->exportJob->isRunning();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
   const QList<QUrl> urls = event->mimeData()->urls();
-  if (urls.isEmpty())
-    return;
+  if (urls.isEmpty()) return;
   event->acceptProposedAction();
   // The first file is the model; more files are animations bound to it by joint
   // name.
@@ -452,7 +487,7 @@ void MainWindow::dropEvent(QDropEvent *event) {
   openFile(urls.front().toLocalFile(), anims);
 }
 
-void MainWindow::showEvent(QShowEvent *event) {
+void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
   // Framed again once the viewport has its real size.
   QTimer::singleShot(0, this, [this]() { frameModel(); });
@@ -463,7 +498,7 @@ void MainWindow::frameModel() {
   impl_->viewport->render();
 }
 
-void MainWindow::closeEvent(QCloseEvent *event) {
+void MainWindow::closeEvent(QCloseEvent* event) {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
@@ -471,4 +506,4 @@ void MainWindow::closeEvent(QCloseEvent *event) {
   QMainWindow::closeEvent(event);
 }
 
-} // namespace isoskin::ui
+}  // namespace isoskin::ui

@@ -12,8 +12,8 @@
 #include <QStringList>
 
 #include "isoskin/base/params.h"
-#include "isoskin/ui/animation_export.h"
 #include "isoskin/implicit/correction.h"
+#include "isoskin/ui/animation_export.h"
 #include "isoskin/ui/scene_input.h"
 
 class QAction;
