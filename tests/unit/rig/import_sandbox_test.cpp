@@ -30,6 +30,18 @@ TEST(ImportSandbox, WorkerIsFound) {
   EXPECT_FALSE(importWorkerPath().empty());
 }
 
+// --import-seconds S (isoskin-cli and isoskin): S of CPU and 1.5 S of wall clock, so the
+// defaults are what --import-seconds 120 sets.
+TEST(ImportSandbox, SecondsSetCpuAndWallClock) {
+  ImportLimits limits;
+  limits.setSeconds(10.0);
+  EXPECT_EQ(limits.cpuSeconds, 10.0);
+  EXPECT_EQ(limits.wallSeconds, 15.0);
+  limits.setSeconds(120.0);
+  EXPECT_EQ(limits.wallSeconds, ImportLimits{}.wallSeconds);
+  EXPECT_EQ(limits.cpuSeconds, ImportLimits{}.cpuSeconds);
+}
+
 TEST(ImportSandbox, SameRigAsInProcess) {
   ISOSKIN_REQUIRE_MODELS();
   const std::string model = test::modelPath("pab_generic_man/arnaud.fbx");
