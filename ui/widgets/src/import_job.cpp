@@ -1,7 +1,5 @@
 #include "import_job.h"
 
-#include <stdexcept>
-
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "isoskin/base/error.h"
@@ -45,7 +43,6 @@ ImportJob::ImportJob(QObject* parent) : QObject(parent) {
       return;
     }
     running_ = false;
-    path_.clear();
     emit finished(watcher_.result());
   });
 }
@@ -58,7 +55,6 @@ ImportJob::~ImportJob() {
 }
 
 void ImportJob::start(const ImportRequest& request) {
-  path_ = request.path;
   running_ = true;
   if (watcher_.isRunning()) {
     progress_->cancel = true;
@@ -66,7 +62,6 @@ void ImportJob::start(const ImportRequest& request) {
   } else {
     launch(request);
   }
-  emit started(request.path);
 }
 
 void ImportJob::launch(const ImportRequest& request) {
@@ -79,14 +74,6 @@ void ImportJob::launch(const ImportRequest& request) {
 void ImportJob::cancel() {
   next_.reset();
   if (running_) progress_->cancel = true;
-}
-
-bool ImportJob::isCancelling() const {
-  return running_ && !next_.has_value() && progress_->cancel.load();
-}
-
-QString ImportJob::path() const {
-  return path_;
 }
 
 }  // namespace isoskin::ui

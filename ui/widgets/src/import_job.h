@@ -57,12 +57,8 @@ class ImportJob : public QObject {
   void cancel();
   /// From start() until finished() is emitted.
   bool isRunning() const { return running_; }
-  bool isCancelling() const;
-  /// The model that finished() will be about (empty when none runs).
-  QString path() const;
 
  signals:
-  void started(const QString& path);
   void finished(const ImportResult& result);
 
  private:
@@ -71,7 +67,6 @@ class ImportJob : public QObject {
   QFutureWatcher<ImportResult> watcher_;
   std::shared_ptr<JobProgress> progress_;
   std::optional<ImportRequest> next_;  // started when the cancelled one has stopped
-  QString path_;
   bool running_ = false;
 };
 

@@ -64,10 +64,6 @@ bool RigDocument::isImporting() const {
   return impl_->importJob.isRunning();
 }
 
-QString RigDocument::importingPath() const {
-  return impl_->importJob.path();
-}
-
 void RigDocument::cancelImport() {
   impl_->importJob.cancel();
 }

@@ -50,8 +50,6 @@ class RigDocument : public QObject {
   void open(const QString& path, const QStringList& anims = {});
   /// From open() of a file until its importFinished.
   bool isImporting() const;
-  /// The model being imported (empty when none).
-  QString importingPath() const;
   /// Stops the running import: its worker process is killed and the current model stays.
   void cancelImport();
   /// The limits of the import worker: isoskin-cli's defaults, --import-memory and
