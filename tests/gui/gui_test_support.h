@@ -1,9 +1,13 @@
 #pragma once
-// What the GUI tests share: their work folder, waiting for a bake, and main().
+// What the GUI tests share: their work folder, showing and closing the window, waiting for an
+// import or a bake, and main().
+
+#include <memory>
 
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QtTest/QtTest>
 
@@ -18,6 +22,19 @@ inline QString workDir() {
   return w.isEmpty() ? QDir::tempPath() : QString::fromLocal8Bit(w);
 }
 
+/// Shows `w` at 1200 x 800; true once it is on the screen.
+inline bool showWindow(ui::MainWindow& w) {
+  w.resize(1200, 800);
+  w.show();
+  return QTest::qWaitForWindowExposed(&w);
+}
+
+/// Closes the error dialog a test left open, then the window.
+inline void closeWindow(std::unique_ptr<ui::MainWindow>& w) {
+  if (w && w->errorDialog() != nullptr) w->errorDialog()->close();
+  w.reset();
+}
+
 /// Waits up to `ms` for a running bake to end; true when none runs then. Without a bake
 /// running, true when the fields exist.
 inline bool waitForBake(ui::MainWindow& w, int ms = 120000) {
@@ -28,6 +45,16 @@ inline bool waitForBake(ui::MainWindow& w, int ms = 120000) {
   while (w.isBaking() && t.elapsed() < ms)
     spy.wait(200);
   return !w.isBaking();
+}
+
+/// Waits up to `ms` for the import started by openFile to end; true when its model is in place.
+inline bool waitForImport(ui::MainWindow& w, int ms = 60000) {
+  QSignalSpy spy(&w, &ui::MainWindow::importFinished);
+  QElapsedTimer t;
+  t.start();
+  while (w.isImporting() && t.elapsed() < ms)
+    spy.wait(200);
+  return !spy.isEmpty() && spy.last().at(0).toBool();
 }
 
 }  // namespace isoskin::test

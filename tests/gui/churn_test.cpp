@@ -1,0 +1,149 @@
+// QtTest of the rig inspector under churn: 30 shared models opened one after another (every third
+// one dropped on the window), each baked, and on 20 of them a re-bake started and cancelled. What
+// one model leaves behind when the next replaces it (its rig, scene, fields, deformers, VTK
+// pipelines, the import's buffers) must be freed: after the first model, the resident memory grows
+// by at most 50 MB. A coarse bake keeps it quick.
+
+#include <algorithm>
+#include <cstdio>
+
+#include <unistd.h>
+#include <QDirIterator>
+#include <QDropEvent>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QUrl>
+#include <QtTest/QtTest>
+
+#include "gui_test_support.h"
+#include "isoskin/rig/import_sandbox.h"
+#include "isoskin/rig/rig.h"
+#include "isoskin/ui/main_window.h"
+
+using isoskin::test::waitForBake;
+using isoskin::test::waitForImport;
+using isoskin::ui::MainWindow;
+
+namespace {
+
+// Resident bytes of this process (/proc/self/statm).
+double residentMB() {
+  unsigned long size = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%lu %lu", &size, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+// Resident MB once the inspector is idle: it gives freed memory back to the system a moment
+// after a model or its fields are replaced (freed_memory.h), not in the middle of a change.
+double idleResidentMB() {
+  QTest::qWait(1000);
+  return residentMB();
+}
+
+// The shared model files the inspector can open: those the importer reads into a rig with
+// triangles (not the animation-only files), in name order.
+QStringList openableModels(const QString& dir) {
+  QStringList files;
+  QDirIterator it(dir, {"*.gltf", "*.glb", "*.fbx", "*.dae"}, QDir::Files,
+                  QDirIterator::Subdirectories);
+  while (it.hasNext())
+    files << it.next();
+  std::sort(files.begin(), files.end());
+  QStringList out;
+  for (const QString& f : files) {
+    try {
+      isoskin::ImportReport report;
+      const isoskin::Rig rig = isoskin::loadRigIsolated(f.toStdString(), {}, report);
+      if (!rig.triangles.empty()) out << f;
+    } catch (const std::exception& e) {
+      qInfo("not a model to open: %s", e.what());
+    }
+  }
+  return out;
+}
+
+// What a drop of `file` on the window does.
+void drop(MainWindow& w, const QString& file) {
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(file)});
+  const QPoint at(w.width() / 2, w.height() / 2);
+  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent event(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w, &event);
+}
+
+}  // namespace
+
+class ChurnTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void thirtyModelsAndTwentyCancelledRebakesKeepTheMemory() {
+    const QString dir = ISOSKIN_MODELS_DIR;
+    if (!QDir(dir).exists())
+      QSKIP(qPrintable("shared models folder absent: " + dir + " (set ISOSKIN_MODELS_DIR)"));
+    const QStringList models = openableModels(dir);
+    QVERIFY2(models.size() >= 3, qPrintable(models.join(", ")));
+
+    MainWindow w;
+    QVERIFY(isoskin::test::showWindow(w));
+    isoskin::ImplicitSkinningParams coarse = w.params();
+    coarse.field.resolution = 16;
+    coarse.sampling.perBone = 20;
+    w.setParams(coarse);
+    QVERIFY(waitForBake(w));
+    isoskin::ImplicitSkinningParams fine = coarse;  // seconds of work: time enough to cancel
+    fine.field.resolution = 256;
+    fine.sampling.perBone = 400;
+
+    double afterFirst = 0.0;
+    int cancelled = 0;
+    for (int i = 0; i < 30; ++i) {
+      const QString file = models[i % models.size()];
+      if (i % 3 == 2)
+        drop(w, file);
+      else
+        w.openFile(file);
+      QVERIFY2(w.isImporting(), qPrintable(file));
+      const bool opened = waitForImport(w);
+      QVERIFY2(opened,
+               qPrintable(file + ": " +
+                          (w.errorDialog() ? w.errorDialog()->text() : QString("no error"))));
+      QCOMPARE(w.modelPath(), file);
+      QVERIFY2(!w.isBaking() || waitForBake(w), qPrintable(file));  // a model may have no field
+      QVERIFY2(!w.bakeStatus().startsWith("failed"), qPrintable(w.bakeStatus()));
+      // A re-bake from scratch, as a change of the resolution asks, cancelled at once; then
+      // back to the coarse fields, which are kept (only the deformer is made again). A model
+      // without fields bakes in no time, too soon to cancel.
+      if (i >= 1 && cancelled < 20 && w.hasFields()) {
+        QSignalSpy done(&w, &MainWindow::bakeFinished);
+        w.setParams(fine);
+        QVERIFY(w.isBaking());
+        w.cancelBake();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(done.front().at(0).toBool(), false);
+        QCOMPARE(w.bakeStatus(), QString("cancelled"));
+        QVERIFY(w.hasFields());
+        ++cancelled;
+        w.setParams(coarse);
+        QVERIFY(waitForBake(w));
+      }
+      if (i == 0) afterFirst = idleResidentMB();
+    }
+    QCOMPARE(cancelled, 20);
+    const double atEnd = idleResidentMB();
+    qInfo("resident memory: %.1f MB after the first model, %.1f MB after 30 (growth %.1f MB)",
+          afterFirst, atEnd, atEnd - afterFirst);
+    QVERIFY2(atEnd - afterFirst <= 50.0,
+             qPrintable(QString("grew by %1 MB").arg(atEnd - afterFirst, 0, 'f', 1)));
+  }
+};
+
+ISOSKIN_GUI_TEST_MAIN(ChurnTest)
+
+#include "churn_test.moc"
