@@ -15,6 +15,7 @@ add_library(isoskin_core
   rig/import_sandbox.cpp
   rig/import_worker.cpp
   rig/pose.cpp
+  rig/pose_interpolation.cpp
   rig/rest_mesh.cpp
   rig/rig.cpp
   rig/rig_import.cpp
@@ -46,6 +47,7 @@ add_library(isoskin_core
   implicit/field_composition.cpp
   implicit/global_field.cpp
   implicit/implicit_deformer.cpp
+  implicit/iso_tracker.cpp
   implicit/mean_value_weights.cpp
   implicit/skin_binding.cpp
   quality/quality_metrics.cpp

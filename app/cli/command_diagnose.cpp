@@ -45,14 +45,14 @@ Command addDiagnoseCommand(CLI::App& app) {
     ProgressLine progress;
     ImplicitDeformer deformer(rig, fieldsFor(rig, params, o->fields, progress), params);
     std::vector<glm::vec3> out;
-    deformer.deform(posed.pose, out);
+    deformPosed(deformer, posed, out);
 
     const CorrectionFrame frame{deformer.lastCorrections(), deformer.lastBase(),
                                 deformer.restIso()};
     const CorrectionSummary summary =
         summariseCorrections(frame.corrections, rig.boundingDiagonal());
-    std::printf("%s, %s, implicit from %s\n", rig.name.c_str(), posed.description.c_str(),
-                baseMethodName(params.correction.base));
+    std::printf("%s, %s, implicit from %s, %s\n", rig.name.c_str(), posed.description.c_str(),
+                baseMethodName(params.correction.base), correctionModeName(params.correction.mode));
     std::fputs(correctionSummaryText(rig, frame, summary, o->top).c_str(), stdout);
     if (!o->csv.empty()) {
       writeCorrectionsCsv(o->csv, rig, frame);

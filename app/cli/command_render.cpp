@@ -142,7 +142,7 @@ Command addRenderCommand(CLI::App& app) {
       if (method == "implicit") {
         ImplicitDeformer deformer(posed.rig, *baked, params);
         std::vector<glm::vec3> positions;
-        deformer.deform(posed.pose, positions);
+        deformPosed(deformer, posed, positions);
         if (meshes.empty()) corrections = deformer.lastCorrections();
         meshes.push_back({"implicit", std::move(positions)});
       } else {

@@ -74,13 +74,33 @@ PosedRig loadPosedRig(const PoseOptions& o) {
     }
     out.pose = clipPose(rig, *clip, static_cast<float>(frame / o.fps));
     out.description = "clip " + clip->name + " frame " + std::to_string(frame);
+    out.clip = static_cast<int>(clip - rig.clips.data());
+    out.frame = frame;
+    out.fps = o.fps;
   } else {
     out.pose = restPose(rig);
     out.description = "rest pose";
   }
-  applyRotations(rig, parseJointRotations(rig, o.rotations), out.pose);
+  out.rotations = parseJointRotations(rig, o.rotations);
+  applyRotations(rig, out.rotations, out.pose);
   if (!o.rotations.empty()) out.description += " + rotations";
   return out;
+}
+
+void deformPosed(Deformer& deformer, const PosedRig& posed, std::vector<glm::vec3>& out) {
+  if (posed.clip < 0) {
+    deformer.deform(posed.pose, out);
+    return;
+  }
+  const AnimationClip& clip = posed.rig.clips[static_cast<size_t>(posed.clip)];
+  deformer.deformFrame(
+      posed.frame,
+      [&](int f) {
+        Pose pose = clipPose(posed.rig, clip, static_cast<float>(f / posed.fps));
+        applyRotations(posed.rig, posed.rotations, pose);
+        return pose;
+      },
+      out);
 }
 
 ui::RenderBackend resolveBackend(const ImageOptions& o) {

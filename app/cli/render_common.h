@@ -10,6 +10,7 @@
 
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig.h"
+#include "isoskin/skinning/deformer.h"
 #include "isoskin/ui/render_backend.h"
 
 namespace isoskin::cli {
@@ -40,8 +41,17 @@ struct PosedRig {
   Rig rig;
   Pose pose;
   std::string description;
+  int clip = -1;   // Rig::clips index, or -1 for the rest pose
+  int frame = -1;  // the clip's frame, or -1
+  double fps = 30.0;
+  JointRotations rotations;
 };
 PosedRig loadPosedRig(const PoseOptions& o);
+
+/// `posed`'s pose through `deformer`: frame `frame` of its clip (with the rotations on every
+/// frame), so a deformer with history (implicit tracking) follows the clip up to it; or the
+/// lone pose when there is no clip.
+void deformPosed(Deformer& deformer, const PosedRig& posed, std::vector<glm::vec3>& out);
 
 /// Resolves --rendering-backend before anything is loaded (throws InputError).
 ui::RenderBackend resolveBackend(const ImageOptions& o);

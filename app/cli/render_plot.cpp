@@ -84,7 +84,7 @@ Command addPlotCommand(CLI::App& app) {
       validateParams(params, o->params.empty() ? "parameters" : o->params);
       ImplicitDeformer deformer(posed.rig, fitAndBakeFields(posed.rig, params), params);
       std::vector<glm::vec3> positions;
-      deformer.deform(posed.pose, positions);
+      deformPosed(deformer, posed, positions);
       for (const Correction& c : deformer.lastCorrections())
         values.values.push_back(c.magnitude);
       values.title = "implicit correction per vertex, " + posed.description;

@@ -40,6 +40,12 @@ struct Choices<BaseMethod> {
                                                                 {"lbs", BaseMethod::Lbs}};
   static constexpr const char* expected = "\"dqs\" or \"lbs\"";
 };
+template <>
+struct Choices<CorrectionMode> {
+  static constexpr std::pair<const char*, CorrectionMode> list[] = {
+      {"stateless", CorrectionMode::Stateless}, {"tracking", CorrectionMode::Tracking}};
+  static constexpr const char* expected = "\"stateless\" or \"tracking\"";
+};
 
 template <class E>
 const char* choiceName(E value) {
@@ -69,6 +75,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("composition", "blend_width", p.composition.blendWidth, Range<double>{0.0, 1.0});
   v("composition", "bulge", p.composition.bulge);
   v("composition", "bulge_height", p.composition.bulgeHeight, Range<double>{0.0, 0.42});
+  v("correction", "mode", p.correction.mode);
   v("correction", "base", p.correction.base);
   v("correction", "sigma", p.correction.sigma, Range<double>{0.01, 1.0});
   v("correction", "step_clamp", p.correction.stepClamp, Range<double>{0.001, 1.0});
@@ -95,6 +102,8 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "smoothing_iterations", p.correction.smoothingIterations, Range<int>{0, 100});
   v("correction", "smoothing_rings", p.correction.smoothingRings, Range<int>{0, 20});
   v("correction", "displacement_smoothing", p.correction.displacementSmoothing, Range<int>{0, 100});
+  v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
+  v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
 }
 
 std::string keyName(const char* section, const char* key) {
@@ -226,6 +235,9 @@ const char* compositionOperatorName(CompositionOperator op) {
 }
 const char* baseMethodName(BaseMethod method) {
   return choiceName(method);
+}
+const char* correctionModeName(CorrectionMode mode) {
+  return choiceName(mode);
 }
 
 // Throws unless lo < hi (or lo <= hi when `equalAllowed`), naming both keys.

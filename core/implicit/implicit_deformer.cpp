@@ -11,6 +11,7 @@
 
 #include "isoskin/base/error.h"
 #include "isoskin/implicit/displacement_smoothing.h"
+#include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -69,7 +70,7 @@ struct ImplicitDeformer::State {
   bool active = true;  // marching has not stopped for good this frame
   StopReason stop = StopReason::Converged;
   uint16_t iterations = 0;
-  float smoothing = 0.0f;  // weight of the contact smoothing
+  int16_t contactBone = -1;  // with stop == Contact: the other bone
 };
 
 ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
@@ -108,6 +109,8 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
     }
   }
   rings_ = meanValueWeights(*mesh, rest, normals);
+  if (params_.correction.mode == CorrectionMode::Tracking)
+    tracker_ = std::make_unique<IsoTracker>(rig_, *this);
 }
 
 ImplicitDeformer::~ImplicitDeformer() = default;
@@ -120,10 +123,22 @@ std::vector<double> ImplicitDeformer::restIso() const {
 }
 
 void ImplicitDeformer::deform(const Pose& pose, std::vector<glm::vec3>& out) {
-  deformSkinning(skinningMatrices(rig_, pose), out);
+  if (tracker_)
+    tracker_->deform(pose, out);
+  else
+    deformSkinning(skinningMatrices(rig_, pose), out);
 }
 
-void ImplicitDeformer::march(std::vector<State>& state, int round) {
+void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
+                                   std::vector<glm::vec3>& out) {
+  if (tracker_)
+    tracker_->deformFrame(frame, poseAt, out);
+  else
+    deform(poseAt(frame), out);
+}
+
+void ImplicitDeformer::march(std::vector<State>& state, int round,
+                             const std::vector<int16_t>* priorContact) {
   const CorrectionParams& c = params_.correction;
   const double cosContact = std::cos(glm::radians(c.contactDegrees));
   const double cosOppose = std::cos(glm::radians(c.penetrationDegrees));
@@ -155,10 +170,11 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
     // `obstaclesOnly`, only obstacles count.
     const int home = binding_.home[w];
     const double obstacleLimit = binding_.excess[w] + c.obstacleTolerance;
-    auto inContact = [&](glm::dvec3& x, GlobalSample& atX, bool obstaclesOnly) {
-      int otherBone = -1;
+    auto inContact = [&](glm::dvec3& x, GlobalSample& atX, bool obstaclesOnly, int forced) {
+      int otherBone = forced;
       double obstacle = 0.0;
       for (const uint16_t b : local.candidates) {
+        if (forced >= 0) break;
         if (ownsBone(binding_, w, b)) continue;
         const double v = local.eval.boneField(b, x).value;
         if (v > obstacle) {
@@ -166,7 +182,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
           otherBone = b;
         }
       }
-      if (otherBone < 0 || !(obstacle > atX.value + obstacleLimit)) {
+      if (forced < 0 && (otherBone < 0 || !(obstacle > atX.value + obstacleLimit))) {
         if (obstaclesOnly) return false;
         otherBone = atX.bone;
       }
@@ -195,14 +211,18 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
       if (glm::length(dg) > 0.0) y -= gap * glm::normalize(dg);  // towards the own side
       x = y;
       atX = eval(x);
+      s.contactBone = static_cast<int16_t>(otherBone);
       return true;
     };
+    // Tracking: a vertex in contact the frame before keeps to its own side of that surface.
+    const int prior = priorContact != nullptr && round == 0 ? (*priorContact)[w] : -1;
     bool stopped = false;
     for (int step = 0; step < c.stepsPerRound; ++step) {
       const double r = iso - at.value;
       // A vertex on its iso value can still be inside an obstacle (its own fields do not see
       // it), so obstacles are checked before convergence.
-      if (step == 0 && inContact(p, at, true)) {
+      if (step == 0 &&
+          ((prior >= 0 && inContact(p, at, false, prior)) || inContact(p, at, true, -1))) {
         s.stop = StopReason::Contact;
         stopped = true;
         break;
@@ -218,7 +238,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
         stopped = true;
         break;
       }
-      if (inContact(p, at, false)) {
+      if (inContact(p, at, false, -1)) {
         s.stop = StopReason::Contact;
         stopped = true;
         break;
@@ -249,6 +269,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round) {
         const double moved = glm::length(p - prevP);  // 0 when the turn is at a round's start
         const glm::dvec3 along = moved > 0.0 ? (p - prevP) / moved : glm::dvec3(0.0);
         p = before ? a - gap * along : b + gap * along;
+        s.contactBone = static_cast<int16_t>(before ? atB.bone : atA.bone);
         at = eval(p);
         s.stop = StopReason::Contact;
         stopped = true;
@@ -394,7 +415,7 @@ void ImplicitDeformer::smoothContacts(std::vector<State>& state) {
     s.cached = false;
     if (s.stop == StopReason::Converged) s.active = true;
   }
-  march(state, c.rounds - 1);
+  march(state, c.rounds - 1, nullptr);
 }
 
 void ImplicitDeformer::deformSkinning(const std::vector<glm::mat4>& skinning,
@@ -405,7 +426,8 @@ void ImplicitDeformer::deformSkinning(const std::vector<glm::mat4>& skinning,
 }
 
 void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
-                               const std::vector<glm::vec3>& start, std::vector<glm::vec3>& out) {
+                               const std::vector<glm::vec3>& start, std::vector<glm::vec3>& out,
+                               const std::vector<int16_t>* priorContact) {
   const CorrectionParams& c = params_.correction;
   if (start.size() != rig_.vertexCount())
     throw std::invalid_argument("ImplicitDeformer::correct: one start position per vertex");
@@ -428,7 +450,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     }
   }
   for (int round = 0; round < c.rounds; ++round) {
-    march(state, round);
+    march(state, round, priorContact);
     if (round + 1 < c.rounds && c.relaxation) relax(state);
   }
   smoothContacts(state);
@@ -452,6 +474,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     s.cached = true;
   });
 
+  contacts_.resize(n);
+  for (size_t w = 0; w < n; ++w)
+    contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);
   out.resize(rig_.vertexCount());
   corrections_.resize(rig_.vertexCount());
   for (size_t v = 0; v < out.size(); ++v) {
@@ -465,6 +490,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.stop = s.stop;
     r.residual = static_cast<float>(std::abs(s.f - binding_.iso[w]));
     r.confidence = binding_.confidence[w];
+    r.contactBone = contacts_[w];
   }
 }
 

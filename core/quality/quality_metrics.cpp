@@ -196,10 +196,9 @@ std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::
       progress.end();
       throw Cancelled();
     }
-    const Pose pose = poseAt(frames[i]);
-    method.deform(pose, posed);
+    method.deformFrame(frames[i], poseAt, posed);
     ref.clear();
-    if (reference != nullptr) reference->deform(pose, ref);
+    if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
     out.push_back(measureQuality(rest, posed, ref));
   }
   progress.wasInterrupted(100);

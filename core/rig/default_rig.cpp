@@ -104,6 +104,7 @@ Rig makeArmRig(const ArmRigParams& p) {
 
   rig.clips.push_back(rotationClip("bend", 1, {1, 0, 0}, p.bendDegrees, p.clipSeconds));
   rig.clips.push_back(rotationClip("twist", 1, {0, 0, 1}, p.twistDegrees, p.clipSeconds));
+  rig.clips.push_back(rotationClip("fold", 1, {1, 0, 0}, p.foldDegrees, p.clipSeconds));
   rig.meshes.push_back({"arm", 0, static_cast<uint32_t>(rig.vertexCount()), 0,
                         static_cast<uint32_t>(rig.triangles.size())});
   std::vector<std::string> none;  // a closed manifold tube: no topology warnings

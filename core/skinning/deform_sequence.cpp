@@ -14,7 +14,7 @@ void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFram
       progress.end();
       throw Cancelled();
     }
-    deformer.deform(poseAt(frames[i]), positions);
+    deformer.deformFrame(frames[i], poseAt, positions);
     if (!begun) {
       sink.begin(positions.size(), frames, fps);
       begun = true;

@@ -74,38 +74,70 @@ void skinLbs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector
   });
 }
 
-void skinDqs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out) {
-  std::vector<DualJoint> dj(skinning.size());
+namespace {
+
+/// The joints of skinDqs and dqsTransforms, and whether all are rigid.
+bool splitAll(const std::vector<glm::mat4>& skinning, std::vector<DualJoint>& dj) {
+  dj.resize(skinning.size());
   bool rigid = true;
   for (size_t j = 0; j < skinning.size(); ++j) {
     dj[j] = splitSkinningMatrix(skinning[j]);
     rigid = rigid && isIdentity(dj[j].scaleShear);
   }
-  const SparseWeights& w = rig.weights;
+  return rigid;
+}
+
+BlendedTransform blendAt(const SparseWeights& w, size_t v, const std::vector<DualJoint>& dj,
+                         bool rigid) {
+  const uint32_t k0 = w.offsets[v], k1 = w.offsets[v + 1];
+  uint32_t pivot = k0;  // the hemisphere of the strongest influence
+  for (uint32_t k = k0 + 1; k < k1; ++k)
+    if (w.weights[k] > w.weights[pivot]) pivot = k;
+  const glm::quat& ref = dj[w.joints[pivot]].real;
+  glm::quat b0(0.0f, 0.0f, 0.0f, 0.0f), be(0.0f, 0.0f, 0.0f, 0.0f);
+  BlendedTransform t;
+  t.rigid = rigid;
+  if (!rigid) t.scaleShear = glm::mat3(0.0f);
+  for (uint32_t k = k0; k < k1; ++k) {
+    const DualJoint& d = dj[w.joints[k]];
+    const float wk = glm::dot(d.real, ref) < 0.0f ? -w.weights[k] : w.weights[k];
+    b0 += wk * d.real;
+    be += wk * d.dual;
+    if (!rigid) t.scaleShear += w.weights[k] * d.scaleShear;
+  }
+  const float norm = glm::length(b0);
+  const glm::quat c0 = b0 / norm, ce = be / norm;
+  const glm::vec3 r(c0.x, c0.y, c0.z), e(ce.x, ce.y, ce.z);
+  t.rotation = c0;
+  t.translation = 2.0f * (c0.w * e - ce.w * r + glm::cross(r, e));
+  return t;
+}
+
+}  // namespace
+
+glm::vec3 BlendedTransform::applyInverse(const glm::vec3& y) const {
+  const glm::vec3 x = glm::conjugate(rotation) * (y - translation);
+  return rigid ? x : glm::inverse(scaleShear) * x;
+}
+
+void dqsTransforms(const Rig& rig, const std::vector<glm::mat4>& skinning,
+                   std::vector<BlendedTransform>& out) {
+  std::vector<DualJoint> dj;
+  const bool rigid = splitAll(skinning, dj);
   out.resize(rig.vertexCount());
   forEachVertexBlock(rig.vertexCount(), [&](size_t begin, size_t end) {
-    for (size_t v = begin; v < end; ++v) {
-      const uint32_t k0 = w.offsets[v], k1 = w.offsets[v + 1];
-      uint32_t pivot = k0;  // the hemisphere of the strongest influence
-      for (uint32_t k = k0 + 1; k < k1; ++k)
-        if (w.weights[k] > w.weights[pivot]) pivot = k;
-      const glm::quat& ref = dj[w.joints[pivot]].real;
-      glm::quat b0(0.0f, 0.0f, 0.0f, 0.0f), be(0.0f, 0.0f, 0.0f, 0.0f);
-      glm::mat3 s(0.0f);
-      for (uint32_t k = k0; k < k1; ++k) {
-        const DualJoint& d = dj[w.joints[k]];
-        const float wk = glm::dot(d.real, ref) < 0.0f ? -w.weights[k] : w.weights[k];
-        b0 += wk * d.real;
-        be += wk * d.dual;
-        if (!rigid) s += w.weights[k] * d.scaleShear;
-      }
-      const float norm = glm::length(b0);
-      const glm::quat c0 = b0 / norm, ce = be / norm;
-      const glm::vec3 p = rigid ? rig.restPositions[v] : s * rig.restPositions[v];
-      const glm::vec3 r(c0.x, c0.y, c0.z), e(ce.x, ce.y, ce.z);
-      const glm::vec3 translation = 2.0f * (c0.w * e - ce.w * r + glm::cross(r, e));
-      out[v] = c0 * p + translation;
-    }
+    for (size_t v = begin; v < end; ++v)
+      out[v] = blendAt(rig.weights, v, dj, rigid);
+  });
+}
+
+void skinDqs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out) {
+  std::vector<DualJoint> dj;
+  const bool rigid = splitAll(skinning, dj);
+  out.resize(rig.vertexCount());
+  forEachVertexBlock(rig.vertexCount(), [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v)
+      out[v] = blendAt(rig.weights, v, dj, rigid).apply(rig.restPositions[v]);
   });
 }
 

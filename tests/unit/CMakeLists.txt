@@ -9,6 +9,7 @@ add_executable(isoskin_unit_tests
   rig/gltf_preflight_test.cpp
   rig/import_sandbox_test.cpp
   rig/pose_test.cpp
+  rig/pose_interpolation_test.cpp
   rig/rest_mesh_test.cpp
   rig/rig_import_bad_input_test.cpp
   rig/rig_import_test.cpp
@@ -31,6 +32,7 @@ add_executable(isoskin_unit_tests
   implicit/field_composition_test.cpp
   implicit/implicit_deformer_test.cpp
   implicit/implicit_models_test.cpp
+  implicit/iso_tracker_test.cpp
   implicit/mean_value_weights_test.cpp
   quality/quality_metrics_test.cpp
   quality/triangle_bvh_test.cpp

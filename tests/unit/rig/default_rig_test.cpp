@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "isoskin/rig/pose.h"
+
 namespace isoskin {
 namespace {
 
@@ -70,6 +72,24 @@ TEST(DefaultRig, ClipsBendAndTwistTheElbow) {
   const glm::quat twist = rig.clips[1].channels[0].rotation.values.back();
   EXPECT_NEAR(glm::degrees(glm::angle(twist)), 180.0f, 1e-3f);
   EXPECT_NEAR(std::abs(glm::axis(twist).z), 1.0f, 1e-5f);
+}
+
+TEST(DefaultRig, FoldClipFoldsTheElbowTo165Degrees) {
+  const Rig rig = makeArmRig();
+  ASSERT_EQ(rig.findClip("fold"), 2);
+  const AnimationClip& fold = rig.clips[2];
+  EXPECT_FLOAT_EQ(fold.duration, 2.0f);
+  ASSERT_EQ(fold.channels.size(), 1u);
+  EXPECT_EQ(fold.channels[0].node, rig.joints[1].node);
+  // Linear in time: 82.5 degrees a second about +x.
+  for (const float seconds : {0.0f, 0.6f, 1.2f, 2.0f}) {
+    const glm::quat q =
+        clipPose(rig, fold, seconds).local[static_cast<size_t>(rig.joints[1].node)].rotation;
+    EXPECT_NEAR(glm::degrees(glm::angle(q)), 82.5f * seconds, 1e-2f) << seconds;
+    if (seconds > 0.0f) {
+      EXPECT_NEAR(glm::axis(q).x, 1.0f, 1e-5f);
+    }
+  }
 }
 
 TEST(DefaultRig, ParametersChangeTheMesh) {

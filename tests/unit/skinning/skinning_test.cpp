@@ -99,5 +99,25 @@ TEST(Skinning, BendKeepsDqsVolumeNearerThanLbs) {
   EXPECT_LT(dl, dd);
 }
 
+TEST(Skinning, DqsTransformsAreSkinDqsAndInvert) {
+  const Rig rig = makeArmRig();
+  for (const float scale : {1.0f, 1.5f}) {  // rigid, then scaled joints (the two-phase blend)
+    Pose pose = restPose(rig);
+    pose.local[1].rotation = glm::angleAxis(glm::radians(100.0f), glm::vec3(1, 0, 0));
+    pose.local[1].scale = glm::vec3(scale);
+    const std::vector<glm::mat4> s = skinningMatrices(rig, pose);
+    std::vector<glm::vec3> dqs;
+    skinDqs(rig, s, dqs);
+    std::vector<BlendedTransform> t;
+    dqsTransforms(rig, s, t);
+    ASSERT_EQ(t.size(), rig.vertexCount());
+    for (size_t v = 0; v < t.size(); ++v) {
+      const glm::vec3 y = t[v].apply(rig.restPositions[v]);
+      ASSERT_EQ(y, dqs[v]) << v;  // the very blend skinDqs applies, to the bit
+      ASSERT_LT(glm::distance(t[v].applyInverse(y), rig.restPositions[v]), 1e-5f) << v;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isoskin

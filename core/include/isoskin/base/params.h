@@ -83,8 +83,17 @@ enum class BaseMethod {
   Lbs,
 };
 
+/// Where each frame's correction starts (implicit/iso_tracker.h, core/implicit/README.md).
+enum class CorrectionMode {
+  Stateless,  ///< every frame from the base skinning (Vaillant et al. 2013; default)
+  Tracking,   ///< from the previous frame's corrected skin carried to the new pose (2014)
+};
+
 /// The per-frame correction (DESIGN.md "Correction (per frame)"; implicit_deformer.h).
 struct CorrectionParams {
+  /// stateless: a frame depends on its pose alone; tracking: on the path of poses that led to
+  /// it (the clip's frames from 0, or the bind pose for a lone pose), see TrackingParams.
+  CorrectionMode mode = CorrectionMode::Stateless;
   BaseMethod base = BaseMethod::Dqs;
   /// Step of the march p += sigma (iso - f) grad f / |grad f|^2.
   double sigma = 0.35;
@@ -139,18 +148,31 @@ struct CorrectionParams {
   int displacementSmoothing = 2;
 };
 
+/// Iso-surface tracking (correction.mode = tracking; implicit/iso_tracker.h).
+struct TrackingParams {
+  /// Between two evaluated poses no joint turns more than this (degrees): a larger change is
+  /// split into equal steps of the joints' local transforms (slerp), each one corrected.
+  double maxStepDegrees = 10.0;
+  /// Return to rest: a vertex whose own bones have turned by theta relative to each other
+  /// since the bind pose starts from smoothstep(0, rest_blend_degrees, theta) of the tracked
+  /// start plus the rest of the stateless (base skinning) start, so at the bind pose the skin
+  /// is its rest shape whatever came before. 0 tracks at every angle.
+  double restBlendDegrees = 30.0;
+};
+
 struct ImplicitSkinningParams {
   SamplingParams sampling;
   FieldParams field;
   CompositionParams composition;
   CorrectionParams correction;
+  TrackingParams tracking;
 };
 
 /// Checks every value's range; throws InputError naming `source` and the key ("sampling.h").
 void validateParams(const ImplicitSkinningParams& params, const std::string& source);
 
 /// The parameters as a JSON object {"sampling": {...}, "field": {...}, "composition": {...},
-/// "correction": {...}}, every key present.
+/// "correction": {...}, "tracking": {...}}, every key present.
 std::string paramsToJson(const ImplicitSkinningParams& params, int indent = 2);
 
 /// Reads JSON text: missing keys keep their defaults; an unknown key, a value of the wrong type
@@ -166,5 +188,7 @@ const char* samplingModeName(SamplingMode mode);
 const char* compositionOperatorName(CompositionOperator op);
 /// "dqs" or "lbs".
 const char* baseMethodName(BaseMethod method);
+/// "stateless" or "tracking".
+const char* correctionModeName(CorrectionMode mode);
 
 }  // namespace isoskin

@@ -49,6 +49,9 @@ struct Correction {
   /// How far the fields are trusted at the vertex (skin_binding.h): the share of the
   /// correction kept, in [0, 1].
   float confidence = 1.0f;
+  /// With stop == Contact: the other bone of the contact (BakedFields::bones index), the one
+  /// whose surface the vertex stays outside of; -1 otherwise.
+  int16_t contactBone = -1;
 };
 
 }  // namespace isoskin

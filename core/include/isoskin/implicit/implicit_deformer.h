@@ -37,6 +37,11 @@
 //  - at the end, the displacement from the base times the confidence, smoothed over
 //    displacement_smoothing rounds with contact and untouched vertices held.
 //
+// correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
+// deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
+// frames through a cache of states; a vertex in contact the frame before stays on its own side
+// of that bone's surface (Newton steps back to it when the carry took it through).
+//
 // All the work is on welded vertices (Rig::welding), so seam duplicates get the same position
 // and the relaxation sees the real one-rings. Parallel (TBB) and deterministic: every pass
 // reads the previous pass's buffer and writes another, so the result does not depend on the
@@ -66,6 +71,8 @@
 
 namespace isoskin {
 
+class IsoTracker;
+
 class ImplicitDeformer : public Deformer {
  public:
   /// The rig must outlive the deformer; the fields are kept (they share their grids). Uses
@@ -74,22 +81,32 @@ class ImplicitDeformer : public Deformer {
   ~ImplicitDeformer() override;
 
   std::string name() const override { return "implicit"; }
+  /// Stateless: the base skinning of `pose`, corrected. Tracking: tracked from the bind pose.
   void deform(const Pose& pose, std::vector<glm::vec3>& out) override;
-  /// The same from skinning matrices (skinningMatrices(rig, pose)).
+  /// Tracking: frame `frame` tracked along poseAt's frames 0, 1, .. frame (iso_tracker.h).
+  void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) override;
+  /// The stateless correction from skinning matrices (skinningMatrices(rig, pose)), any mode.
   void deformSkinning(const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
   /// The correction alone: poses the fields with `skinning` and corrects `start` (one posed
   /// position per file vertex, in place of the base skinning; seam duplicates take their
-  /// welded vertex's first file vertex). lastBase() becomes `start`.
+  /// welded vertex's first file vertex). lastBase() becomes `start`. `priorContact`, when
+  /// given, holds per welded vertex the other bone of its contact in the previous frame (or
+  /// -1): a vertex on that bone's side of the contact surface goes back to its own side.
   void correct(const std::vector<glm::mat4>& skinning, const std::vector<glm::vec3>& start,
-               std::vector<glm::vec3>& out);
+               std::vector<glm::vec3>& out, const std::vector<int16_t>* priorContact = nullptr);
 
   /// Per file vertex, for the last deformed frame: what the correction did (displacement from
   /// the base skinning, march steps, stop reason, final |f - iso|). Empty before the first.
   const std::vector<Correction>& lastCorrections() const { return corrections_; }
-  /// Per file vertex, the last frame's base-skinned positions (DQS or LBS, model frame).
+  /// Per file vertex, the last frame's base-skinned positions (DQS or LBS, model frame); in
+  /// tracking mode the tracked start of the last correction.
   const std::vector<glm::vec3>& lastBase() const { return base_; }
   /// Per file vertex: its rest iso value (the global field at its rest position).
   std::vector<double> restIso() const;
+  /// Per welded vertex, the last frame: the other bone of its contact, or -1.
+  const std::vector<int16_t>& lastContacts() const { return contacts_; }
+  /// Per welded vertex: its first file vertex.
+  const std::vector<uint32_t>& representatives() const { return representative_; }
   /// Per welded vertex: the rest iso value.
   const std::vector<double>& weldedRestIso() const { return binding_.iso; }
   /// Per welded vertex: its own bones, rest iso value, rest excess and confidence.
@@ -105,7 +122,7 @@ class ImplicitDeformer : public Deformer {
   struct Threads;  // per-thread evaluators
   struct State;    // per welded vertex, per frame
 
-  void march(std::vector<State>& state, int round);
+  void march(std::vector<State>& state, int round, const std::vector<int16_t>* priorContact);
   void relax(std::vector<State>& state);
   void smoothContacts(std::vector<State>& state);
 
@@ -121,6 +138,8 @@ class ImplicitDeformer : public Deformer {
   std::vector<glm::vec3> base_;                  // per file vertex, last frame
   std::vector<Correction> corrections_;          // per file vertex, last frame
   std::vector<glm::dvec3> positions_, scratch_;  // per welded vertex
+  std::vector<int16_t> contacts_;                // per welded vertex, last frame
+  std::unique_ptr<IsoTracker> tracker_;          // correction.mode = tracking
 };
 
 }  // namespace isoskin

@@ -16,6 +16,7 @@ struct ArmRigParams {
   float blendWidth = 2.0f;      // weights blend by smoothstep over z in elbow -+ blendWidth/2
   float bendDegrees = 120.0f;   // clip "bend": elbow about +x from 0 to this
   float twistDegrees = 180.0f;  // clip "twist": forearm about its own axis (+z) from 0 to this
+  float foldDegrees = 165.0f;   // clip "fold": elbow about +x from 0 to this (self-contact)
   float clipSeconds = 2.0f;     // duration of each clip; keys every tenth of it
 };
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "isoskin/rig/rig.h"
 
@@ -12,6 +13,25 @@ namespace isoskin {
 
 /// LBS: v'_i = sum_j w_ij S_j v_i. `out` is resized to the rig's vertex count.
 void skinLbs(const Rig& rig, const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
+
+/// One vertex's blended DQS transform: posed = rotation * (scaleShear * x) + translation, x in
+/// the model rest frame (scaleShear is the identity for rigid skinning matrices).
+struct BlendedTransform {
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 translation{0.0f};
+  glm::mat3 scaleShear{1.0f};
+  bool rigid = true;
+
+  glm::vec3 apply(const glm::vec3& x) const {
+    return rotation * (rigid ? x : scaleShear * x) + translation;
+  }
+  /// The rest-frame point that apply() takes to `y`.
+  glm::vec3 applyInverse(const glm::vec3& y) const;
+};
+
+/// The DQS transform of every vertex (the blend skinDqs applies to the rest positions).
+void dqsTransforms(const Rig& rig, const std::vector<glm::mat4>& skinning,
+                   std::vector<BlendedTransform>& out);
 
 /// DQS (Kavan et al. 2008, "Geometric skinning with approximate dual quaternion blending").
 /// Each S_j is split by polar decomposition (Higham's iteration) into a rigid part, blended as unit

@@ -1,0 +1,158 @@
+#include "isoskin/implicit/iso_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/rig/pose_interpolation.h"
+#include "isoskin/skinning/skinning.h"
+
+namespace isoskin {
+namespace {
+
+/// FNV-1a over the bytes of every local transform, continuing from `h`.
+uint64_t hashPose(uint64_t h, const Pose& pose) {
+  auto mix = [&h](const void* data, size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) {
+      h ^= bytes[i];
+      h *= 1099511628211ull;
+    }
+  };
+  const uint64_t n = pose.local.size();
+  mix(&n, sizeof n);
+  for (const Transform& t : pose.local) {
+    mix(&t.translation, sizeof t.translation);
+    mix(&t.rotation, sizeof t.rotation);
+    mix(&t.scale, sizeof t.scale);
+  }
+  return h;
+}
+
+constexpr uint64_t kHashSeed = 14695981039346656037ull;
+
+/// Angle (radians) of the rotation between two unit quaternions.
+double angleBetween(const glm::quat& a, const glm::quat& b) {
+  const double d = std::min(1.0, std::abs(static_cast<double>(glm::dot(a, b))));
+  return 2.0 * std::acos(d);
+}
+
+}  // namespace
+
+IsoTracker::IsoTracker(const Rig& rig, ImplicitDeformer& deformer)
+    : rig_(rig), deformer_(deformer) {
+  const SkinBinding& binding = deformer_.binding();
+  const BakedFields& fields = deformer_.fields();
+  ownJoints_.resize(binding.size());
+  for (size_t w = 0; w < binding.size(); ++w)
+    for (const uint16_t b : binding.bones[w])
+      ownJoints_[w].push_back(fields.bones[b].info().joint);
+}
+
+TrackingState IsoTracker::bindState() const {
+  TrackingState s;
+  s.pose = bindPose(rig_);
+  s.positions = rig_.restPositions;
+  s.contacts.assign(deformer_.representatives().size(), -1);
+  return s;
+}
+
+void IsoTracker::step(TrackingState& state, const Pose& pose) {
+  const ImplicitSkinningParams& params = deformer_.params();
+  const std::vector<glm::mat4> before = skinningMatrices(rig_, state.pose);
+  const std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
+  std::vector<BlendedTransform> from, to;
+  dqsTransforms(rig_, before, from);
+  dqsTransforms(rig_, after, to);
+  std::vector<glm::vec3> stateless;
+  if (params.correction.base == BaseMethod::Lbs) skinLbs(rig_, after, stateless);
+
+  // Per welded vertex: how far its own bones have turned against each other since the bind
+  // pose, and from that the share of the tracked start.
+  std::vector<glm::quat> rotation(after.size());
+  for (size_t j = 0; j < after.size(); ++j)
+    rotation[j] = Transform::fromMatrix(after[j]).rotation;
+  const double full = glm::radians(params.tracking.restBlendDegrees);
+  std::vector<float> tracked(ownJoints_.size(), 1.0f);
+  if (full > 0.0)
+    for (size_t w = 0; w < ownJoints_.size(); ++w) {
+      const std::vector<int>& joints = ownJoints_[w];
+      double theta = 0.0;
+      for (size_t a = 0; a < joints.size(); ++a)
+        for (size_t b = a + 1; b < joints.size(); ++b)
+          theta = std::max(theta, angleBetween(rotation[static_cast<size_t>(joints[a])],
+                                               rotation[static_cast<size_t>(joints[b])]));
+      const double t = std::min(1.0, theta / full);
+      tracked[w] = static_cast<float>(t * t * (3.0 - 2.0 * t));
+    }
+
+  std::vector<glm::vec3> start(rig_.vertexCount());
+  for (size_t v = 0; v < start.size(); ++v) {
+    const glm::vec3 base = stateless.empty() ? to[v].apply(rig_.restPositions[v]) : stateless[v];
+    const float s = tracked[rig_.welding.toWelded[v]];
+    if (s == 0.0f) {
+      start[v] = base;  // exactly the stateless start: the bind pose gives the rest shape
+      continue;
+    }
+    const glm::vec3 carried = to[v].apply(from[v].applyInverse(state.positions[v]));
+    start[v] = s == 1.0f ? carried : glm::mix(base, carried, s);
+  }
+  deformer_.correct(after, start, state.positions, &state.contacts);
+  state.contacts = deformer_.lastContacts();
+  state.pose = pose;
+}
+
+void IsoTracker::track(TrackingState& state, const Pose& pose) {
+  const double turn = largestTurnDegrees(state.pose, pose);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(turn / deformer_.params().tracking.maxStepDegrees)));
+  const Pose from = state.pose;
+  for (int i = 1; i <= steps; ++i)
+    step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps));
+}
+
+void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out) {
+  TrackingState state = bindState();
+  track(state, pose);
+  out = std::move(state.positions);
+}
+
+void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) {
+  if (frame < 0) {
+    deform(poseAt(frame), out);
+    return;
+  }
+  std::vector<Pose> poses(static_cast<size_t>(frame) + 1);
+  std::vector<uint64_t> keys(poses.size());
+  uint64_t h = kHashSeed;
+  for (size_t f = 0; f < poses.size(); ++f) {
+    poses[f] = poseAt(static_cast<int>(f));
+    keys[f] = h = hashPose(h, poses[f]);
+  }
+  // States of another sequence are of no use any more.
+  for (auto it = cache_.begin(); it != cache_.end() && it->first <= frame;)
+    it = it->second.key != keys[static_cast<size_t>(it->first)] ? cache_.erase(it) : std::next(it);
+  // Resume strictly before `frame`, so the deformer's records are this frame's.
+  TrackingState state;
+  int done = -1;
+  const auto next = cache_.lower_bound(frame);
+  if (next != cache_.begin()) {
+    const auto it = std::prev(next);
+    state = it->second.state;
+    done = it->first;
+  } else {
+    state = bindState();
+  }
+  for (int f = done + 1; f <= frame; ++f) {
+    track(state, poses[static_cast<size_t>(f)]);
+    if (f % kCheckpointEvery == 0 || f == frame)
+      cache_[f] = Cached{keys[static_cast<size_t>(f)], state};
+  }
+  if (lastFrame_ >= 0 && lastFrame_ != frame && lastFrame_ % kCheckpointEvery != 0)
+    cache_.erase(lastFrame_);
+  lastFrame_ = frame;
+  out = state.positions;
+}
+
+}  // namespace isoskin

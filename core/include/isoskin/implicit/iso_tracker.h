@@ -1,0 +1,79 @@
+#pragma once
+// Iso-surface tracking (Vaillant et al. 2014; core/implicit/README.md "Tracking"): each frame
+// of implicit skinning starts from the previous frame's corrected skin instead of from the
+// base skinning, so a vertex that met another limb stays on its side of the contact however
+// deep the bend gets.
+//
+// State (TrackingState): the pose it was corrected at, every vertex's corrected position and
+// every welded vertex's contact bone. One step to a new pose: each vertex's previous position
+// is carried by the change of its blended DQS transform (pulled back to the rest frame by the
+// previous pose's, pushed out by the new one's), blended toward the stateless start where its
+// own bones are near their bind angles (tracking.rest_blend_degrees: the way back to the rest
+// shape), and corrected by ImplicitDeformer::correct with the previous contacts. A pose change
+// where a node turns more than tracking.max_step_degrees goes in equal interpolated steps.
+//
+// Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
+// from the bind pose; frame N of a sequence from the bind pose through frames 0, 1, .. N. States
+// are cached (every kCheckpointEvery frames and the last one asked), keyed by frame and by a
+// hash of the poses of frames 0 .. N, so a later frame, or the same clip after a jump back,
+// resumes from the nearest state of the same sequence at or before it, and a changed sequence
+// misses. The correction is deterministic at any thread count, so every path gives the bytes
+// of the canonical one. Not thread-safe (one per deformer).
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/rig/pose.h"
+#include "isoskin/rig/rig.h"
+#include "isoskin/skinning/deformer.h"
+
+namespace isoskin {
+
+class ImplicitDeformer;
+
+struct TrackingState {
+  Pose pose;                         ///< the pose the positions are corrected at
+  std::vector<glm::vec3> positions;  ///< per file vertex: corrected, posed model frame
+  std::vector<int16_t> contacts;     ///< per welded vertex: the other bone of its contact, or -1
+};
+
+class IsoTracker {
+ public:
+  static constexpr int kCheckpointEvery = 16;
+
+  /// Both must outlive the tracker; uses the deformer's params().tracking and its correction.
+  IsoTracker(const Rig& rig, ImplicitDeformer& deformer);
+
+  /// The rest shape at the bind pose (bindPose): where every path starts.
+  TrackingState bindState() const;
+  /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees.
+  void track(TrackingState& state, const Pose& pose);
+
+  /// `pose` tracked from the bind state (no cache: a posing slider gets the same skin however
+  /// it was dragged).
+  void deform(const Pose& pose, std::vector<glm::vec3>& out);
+  /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (frames
+  /// below 0: from the bind pose straight to it), resuming from the cache.
+  void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out);
+  /// Number of cached states (for tests).
+  size_t cachedStates() const { return cache_.size(); }
+
+ private:
+  struct Cached {
+    uint64_t key = 0;  // hash of the poses of frames 0 .. frame
+    TrackingState state;
+  };
+  /// One sub-step: correct at `pose` from `state` carried there.
+  void step(TrackingState& state, const Pose& pose);
+
+  const Rig& rig_;
+  ImplicitDeformer& deformer_;
+  std::vector<std::vector<int>> ownJoints_;  // per welded vertex: the joints of its own bones
+  std::map<int, Cached> cache_;
+  int lastFrame_ = -1;  // the cached frame kept besides the checkpoints
+};
+
+}  // namespace isoskin

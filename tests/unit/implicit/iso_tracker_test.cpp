@@ -1,0 +1,144 @@
+#include "isoskin/implicit/iso_tracker.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/quality/quality_metrics.h"
+#include "isoskin/rig/default_rig.h"
+#include "isoskin/rig/pose_interpolation.h"
+
+namespace isoskin {
+namespace {
+
+// The default arm, its fields baked once, and its `fold` clip (elbow 0 to 165 degrees in 2 s)
+// at 33 frames a second: 2.5 degrees a frame, frame 6 k at 15 k degrees.
+struct Arm {
+  Rig rig = makeArmRig();
+  BakedFields fields = fitAndBakeFields(rig, ImplicitSkinningParams{});
+  QualityRest rest = makeQualityRest(rig);
+};
+
+const Arm& arm() {
+  static const Arm a;
+  return a;
+}
+
+constexpr double kFps = 33.0;
+
+Pose foldAt(int frame) {
+  const Rig& rig = arm().rig;
+  return clipPose(rig, rig.clips[static_cast<size_t>(rig.findClip("fold"))],
+                  static_cast<float>(frame / kFps));
+}
+
+ImplicitSkinningParams tracking() {
+  ImplicitSkinningParams p;
+  p.correction.mode = CorrectionMode::Tracking;
+  return p;
+}
+
+bool sameBytes(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+}
+
+TEST(IsoTracker, BindStateIsTheRestShapeAndAFixedPoint) {
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> out;
+  d.deform(bindPose(arm().rig), out);
+  const double tol = 1e-5 * arm().rig.boundingDiagonal();
+  for (size_t v = 0; v < out.size(); ++v)
+    ASSERT_LT(glm::distance(out[v], arm().rig.restPositions[v]), tol) << v;
+}
+
+TEST(IsoTracker, AFrameIsTheSameAloneAsInItsSequence) {
+  std::vector<std::vector<glm::vec3>> sequence(25);
+  {
+    ImplicitDeformer d(arm().rig, arm().fields, tracking());
+    for (int f = 0; f < 25; ++f)
+      d.deformFrame(f, foldAt, sequence[static_cast<size_t>(f)]);
+    // A jump back resumes from the cache and gives the same bytes.
+    std::vector<glm::vec3> again;
+    d.deformFrame(18, foldAt, again);
+    EXPECT_TRUE(sameBytes(again, sequence[18]));
+  }
+  for (const int threads : {1, 2}) {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+    ImplicitDeformer d(arm().rig, arm().fields, tracking());
+    std::vector<glm::vec3> out;
+    for (const int f : {24, 20, 21})  // a range not starting at 0, and scrubbing backwards
+    {
+      d.deformFrame(f, foldAt, out);
+      EXPECT_TRUE(sameBytes(out, sequence[static_cast<size_t>(f)]))
+          << "frame " << f << " at " << threads << " threads";
+    }
+  }
+  // The history matters: frame 24 tracked along the clip is not the stateless frame 24.
+  ImplicitDeformer stateless(arm().rig, arm().fields, ImplicitSkinningParams{});
+  std::vector<glm::vec3> s;
+  stateless.deformFrame(24, foldAt, s);
+  EXPECT_FALSE(sameBytes(s, sequence[24]));
+}
+
+TEST(IsoTracker, AChangedSequenceMissesTheCache) {
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> folded, held;
+  d.deformFrame(30, foldAt, folded);
+  // The same pose at frame 30, reached by holding it from frame 0: another path.
+  const PoseAtFrame hold = [](int) { return foldAt(30); };
+  d.deformFrame(30, hold, held);
+  ImplicitDeformer fresh(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> heldFresh;
+  fresh.deformFrame(30, hold, heldFresh);
+  EXPECT_TRUE(sameBytes(held, heldFresh));
+}
+
+TEST(IsoTracker, LargeStepsAreSubStepped) {
+  // One request from the bind pose straight to 165 degrees tracks through at least 17 steps of
+  // at most 10 degrees: the same as tracking those steps by hand.
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  IsoTracker tracker(arm().rig, d);
+  const Pose target = foldAt(66);
+  TrackingState direct = tracker.bindState();
+  tracker.track(direct, target);
+  TrackingState byHand = tracker.bindState();
+  const Pose from = byHand.pose;
+  for (int i = 1; i <= 17; ++i)
+    tracker.track(byHand, interpolatePose(from, target, i / 17.0));
+  EXPECT_TRUE(sameBytes(direct.positions, byHand.positions));
+}
+
+TEST(IsoTracker, ReturnsToRestAfterTheFold) {
+  const Rig& rig = arm().rig;
+  const double diagonal = rig.boundingDiagonal();
+  for (const double blend : {30.0, 0.0}) {
+    ImplicitSkinningParams p = tracking();
+    p.tracking.restBlendDegrees = blend;
+    ImplicitDeformer d(rig, arm().fields, p);
+    IsoTracker tracker(rig, d);
+    TrackingState state = tracker.bindState();
+    for (int f = 0; f <= 66; ++f)
+      tracker.track(state, foldAt(f));
+    for (int f = 66; f >= 0; --f)  // back along the clip
+      tracker.track(state, foldAt(f));
+    tracker.track(state, bindPose(rig));
+    double worst = 0.0;
+    for (size_t v = 0; v < state.positions.size(); ++v)
+      worst = std::max(worst, double(glm::distance(state.positions[v], rig.restPositions[v])));
+    std::printf(
+        "rest_blend_degrees %4.0f: back at the bind pose, farthest vertex %.3g of the "
+        "diagonal from rest\n",
+        blend, worst / diagonal);
+    if (blend > 0.0) {
+      EXPECT_LT(worst, 1e-4 * diagonal);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace isoskin
