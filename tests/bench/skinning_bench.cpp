@@ -66,28 +66,34 @@ void runDeltaMush(benchmark::State& state, const Rig& rig) {
   state.counters["vertices"] = static_cast<double>(rig.vertexCount());
 }
 
-// The implicit deformer: the same playback, base skinning included.
-void runImplicit(benchmark::State& state, const Rig& rig) {
-  static std::map<const Rig*, std::unique_ptr<ImplicitDeformer>> deformers;
-  std::unique_ptr<ImplicitDeformer>& d = deformers[&rig];
+// The implicit deformer: the same playback, base skinning included; in tracking mode each frame
+// follows the previous one (Deformer::deformFrame), the clip starting over from the bind pose.
+void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
+  static std::map<std::pair<const Rig*, CorrectionMode>, std::unique_ptr<ImplicitDeformer>>
+      deformers;
+  std::unique_ptr<ImplicitDeformer>& d = deformers[{&rig, mode}];
   if (!d) {
-    const ImplicitSkinningParams params;
+    ImplicitSkinningParams params;
+    params.correction.mode = mode;
     d = std::make_unique<ImplicitDeformer>(rig, fitAndBakeFields(rig, params), params);
   }
   const AnimationClip* clip = rig.clips.empty() ? nullptr : &rig.clips.front();
+  const PoseAtFrame poseAt = [&](int frame) {
+    return clip ? clipPose(rig, *clip, static_cast<float>(frame / 30.0)) : restPose(rig);
+  };
+  const int frames = clip ? static_cast<int>(clip->duration * 30.0f) : 1;
   std::vector<glm::vec3> out;
-  float t = 0.0f;
+  int frame = 0;
   size_t iterations = 0, vertices = 0;
   for (auto _ : state) {
-    const Pose pose = clip ? clipPose(rig, *clip, t) : restPose(rig);
-    d->deform(pose, out);
+    d->deformFrame(frame, poseAt, out);
     benchmark::DoNotOptimize(out.data());
     state.PauseTiming();
     for (const Correction& c : d->lastCorrections())
       iterations += c.iterations;
     vertices += out.size();
     state.ResumeTiming();
-    t = clip && t + 1.0f / 30.0f < clip->duration ? t + 1.0f / 30.0f : 0.0f;
+    frame = frame + 1 < frames ? frame + 1 : 0;
   }
   state.counters["vertices"] = static_cast<double>(rig.vertexCount());
   state.counters["bones"] = static_cast<double>(d->fields().bones.size());
@@ -96,8 +102,14 @@ void runImplicit(benchmark::State& state, const Rig& rig) {
 }
 
 void registerImplicit(const std::string& name, const Rig* rig) {
-  benchmark::RegisterBenchmark(("implicit/" + name).c_str(),
-                               [rig](benchmark::State& s) { runImplicit(s, *rig); })
+  benchmark::RegisterBenchmark(
+      ("implicit/" + name).c_str(),
+      [rig](benchmark::State& s) { runImplicit(s, *rig, CorrectionMode::Stateless); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark(
+      ("implicit-tracking/" + name).c_str(),
+      [rig](benchmark::State& s) { runImplicit(s, *rig, CorrectionMode::Tracking); })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
 }
@@ -160,14 +172,16 @@ void printTable(const std::map<std::string, double>& ms) {
     const auto it = ms.find(method + "/" + model);
     return it == ms.end() ? -1.0 : it->second;
   };
-  std::printf("\n%-16s %8s %8s %10s %10s %10s %10s %9s %9s\n", "model", "vertices", "welded",
-              "lbs ms", "dqs ms", "mush ms", "impl. ms", "dqs/lbs", "impl/lbs");
+  std::printf("\n%-16s %8s %8s %10s %10s %10s %10s %10s %9s %9s %11s\n", "model", "vertices",
+              "welded", "lbs ms", "dqs ms", "mush ms", "impl. ms", "track ms", "dqs/lbs",
+              "impl/lbs", "track/impl");
   for (const Model& m : models()) {
     const double l = time("lbs", m.name), d = time("dqs", m.name), i = time("implicit", m.name);
-    const double dm = time("deltamush", m.name);
-    if (l < 0.0 && d < 0.0 && i < 0.0 && dm < 0.0) continue;
-    std::printf("%-16s %8zu %8zu %10.3f %10.3f %10.3f %10.2f %9.1f %9.1f\n", m.name.c_str(),
-                m.vertices, m.welded, l, d, dm, i, l > 0.0 ? d / l : 0.0, l > 0.0 ? i / l : 0.0);
+    const double dm = time("deltamush", m.name), tr = time("implicit-tracking", m.name);
+    if (l < 0.0 && d < 0.0 && i < 0.0 && dm < 0.0 && tr < 0.0) continue;
+    std::printf("%-16s %8zu %8zu %10.3f %10.3f %10.3f %10.2f %10.2f %9.1f %9.1f %11.2f\n",
+                m.name.c_str(), m.vertices, m.welded, l, d, dm, i, tr, l > 0.0 ? d / l : 0.0,
+                l > 0.0 ? i / l : 0.0, i > 0.0 ? tr / i : 0.0);
   }
   // Growth with the mesh: the subdivided models against their originals.
   for (const Model& sub : models()) {
