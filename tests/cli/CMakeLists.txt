@@ -167,6 +167,15 @@ isoskin_cli_test(diagnose_bad_frame 1 ARGS diagnose default --clip bend --frame 
 isoskin_cli_test(diagnose_params_unknown_key 1 ARGS diagnose default --frame 0
                  --params ${CMAKE_CURRENT_SOURCE_DIR}/data/params_unknown_key.json
                  STDERR "unknown key 'correction.setp_clamp'")
+isoskin_cli_test(diagnose_tracking 0 ARGS diagnose default --clip fold --frame 40 --top 3
+                 --params ${CMAKE_CURRENT_SOURCE_DIR}/data/params_tracking.json
+                 STDOUT "clip fold frame 40, implicit from dqs, tracking.*2594 vertices.*contact [1-9]")
+isoskin_cli_test(deform_params_bad_mode 1 ARGS deform default --clip fold --method implicit
+                 --params ${CMAKE_CURRENT_SOURCE_DIR}/data/params_bad_mode.json -o ${tmp}/bm.pc2
+                 STDERR "params_bad_mode.json: correction.mode must be \"stateless\" or \"tracking\""
+                 NO_FILE ${tmp}/bm.pc2)
+isoskin_cli_test(compare_tracking 0 ARGS compare default --clip fold --frames 50:60:10 --methods implicit
+                 --params ${CMAKE_CURRENT_SOURCE_DIR}/data/params_tracking.json STDOUT "2 frames.*implicit +2 ")
 isoskin_cli_test(compare_arm 0 ARGS compare default --clip bend --frames 30:60:10
                  STDOUT "4 frames.*lbs +4 .*dqs +4 .*deltamush +4 .*implicit +4 ")
 isoskin_cli_test(compare_json 0 ARGS compare default --clip bend --frames 60:60 --methods lbs,implicit --json
