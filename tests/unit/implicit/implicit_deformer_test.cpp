@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "arm_fixture.h"
 #include "isoskin/base/error.h"
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/default_rig.h"
@@ -16,17 +17,7 @@
 namespace isoskin {
 namespace {
 
-// The default arm (radius 1, length 10, elbow at z = 5) and its fields, baked once.
-struct Arm {
-  Rig rig = makeArmRig();
-  BakedFields fields = fitAndBakeFields(rig, ImplicitSkinningParams{});
-  QualityRest rest = makeQualityRest(rig);
-};
-
-const Arm& arm() {
-  static const Arm a;
-  return a;
-}
+using test::arm;
 
 std::vector<glm::mat4> elbowSkinning(const Rig& rig, const glm::vec3& axis, float degrees) {
   Pose pose = restPose(rig);

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "isoskin/fields/fit_and_bake.h"
+#include "arm_fixture.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/default_rig.h"
@@ -16,19 +16,10 @@
 namespace isoskin {
 namespace {
 
-// The default arm, its fields baked once, and its `fold` clip (elbow 0 to 165 degrees in 2 s)
-// at 33 frames a second: 2.5 degrees a frame, frame 6 k at 15 k degrees.
-struct Arm {
-  Rig rig = makeArmRig();
-  BakedFields fields = fitAndBakeFields(rig, ImplicitSkinningParams{});
-  QualityRest rest = makeQualityRest(rig);
-};
+using test::arm;
 
-const Arm& arm() {
-  static const Arm a;
-  return a;
-}
-
+// The arm's `fold` clip (elbow 0 to 165 degrees in 2 s) at 33 frames a second: 2.5 degrees a
+// frame, frame 6 k at 15 k degrees.
 constexpr double kFps = 33.0;
 
 Pose foldAt(int frame) {
