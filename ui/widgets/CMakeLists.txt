@@ -29,6 +29,7 @@ add_library(isoskin_widgets STATIC
   src/layers_dock.h
   src/layers_dock.cpp
   src/main_window.cpp
+  src/main_window_api.cpp
   src/method_bar.h
   src/method_bar.cpp
   src/params_dock.h
