@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include <QSettings>
+
 #include "main_window_impl.h"
 
 namespace isoskin::ui {
