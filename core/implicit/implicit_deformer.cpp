@@ -464,7 +464,8 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   const std::vector<glm::dvec3> marched = positions_;
   smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
                       positions_);
-  if (c.volumeGuard) volumeGuard_->apply(base, held, positions_);
+  if (c.volumeGuard && c.mode == CorrectionMode::Stateless)
+    volumeGuard_->apply(base, held, positions_);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -139,8 +139,14 @@ class ChurnTest : public QObject {
     const double atEnd = idleResidentMB();
     qInfo("resident memory: %.1f MB after the first model, %.1f MB after 30 (growth %.1f MB)",
           afterFirst, atEnd, atEnd - afterFirst);
+#if defined(__SANITIZE_ADDRESS__)
+    // ASan keeps freed blocks in its quarantine (256 MB by default) to catch use after free, so
+    // the resident size says nothing there; under ASan this test is LeakSanitizer's at exit.
+    qInfo("under AddressSanitizer: the growth is not judged, LeakSanitizer checks at exit");
+#else
     QVERIFY2(atEnd - afterFirst <= 50.0,
              qPrintable(QString("grew by %1 MB").arg(atEnd - afterFirst, 0, 'f', 1)));
+#endif
   }
 };
 

@@ -147,7 +147,8 @@ struct CorrectionParams {
   /// vertex cannot spike or fold away from its neighbours.
   int displacementSmoothing = 2;
   /// Give each closed piece of skin back the volume the correction took below its rest volume
-  /// by undoing part of the inward corrections off contact (implicit/volume_guard.h).
+  /// by undoing part of the inward corrections off contact (implicit/volume_guard.h). Stateless
+  /// mode only: a tracked frame starts from the last one, not from the base skinning.
   bool volumeGuard = true;
 };
 
