@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include <openvdb/io/File.h>
+#include <openvdb/io/Stream.h>
 
 #include "bone_field_grids.h"
 #include "isoskin/base/error.h"
@@ -145,7 +147,7 @@ void saveFields(const std::string& path, const BakedFields& fields) {
     file.write(grids, fileMeta);
     file.close();
   } catch (const openvdb::Exception& e) {
-    throw InputError(path, std::string("cannot write the fields: ") + e.what());
+    throw InputError(path, "cannot write the fields: " + libraryMessage(e.what()));
   }
   out.commit();
 }
@@ -159,13 +161,18 @@ BakedFields loadFields(const std::string& path) {
   openvdb::GridPtrVecPtr grids;
   openvdb::MetaMap::Ptr fileMeta;
   try {
-    openvdb::io::File file(path);
-    file.open(false);  // no delayed loading: a truncated file fails here, not later
-    grids = file.getGrids();
-    fileMeta = file.getMetadata();
-    file.close();
+    // Read as a stream that throws on a short read: OpenVDB does not check every read, and at
+    // the end of a truncated file it took an unread (arbitrary) string length, allocating and
+    // quoting up to 4 GB.
+    std::ifstream in(path, std::ios::binary);
+    in.exceptions(std::ios::failbit | std::ios::badbit);
+    openvdb::io::Stream stream(in, /*delayLoad=*/false);
+    grids = stream.getGrids();
+    fileMeta = stream.getMetadata();
+  } catch (const std::ios_base::failure&) {
+    throw InputError(path, "not a readable OpenVDB file (truncated)");
   } catch (const openvdb::Exception& e) {
-    throw InputError(path, std::string("not a readable OpenVDB file (truncated?): ") + e.what());
+    throw InputError(path, "not a readable OpenVDB file (truncated?): " + libraryMessage(e.what()));
   } catch (const std::bad_alloc&) {  // OpenVDB allocates the sizes the file declares
     throw InputError(path, "not a readable OpenVDB file (it declares impossible sizes)");
   }

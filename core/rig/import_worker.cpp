@@ -118,7 +118,7 @@ int importWorkerMain(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     _exit(kExitOutOfMemory);
   } catch (const std::exception& e) {
-    sendFrame(kError, reading + '\0' + "cannot read the file: " + e.what());
+    sendFrame(kError, reading + '\0' + "cannot read the file: " + libraryMessage(e.what()));
   }
   // The answer is out: leave without tearing down the scene and the rig (that is only time),
   // and without a leak check of what was never freed on purpose.

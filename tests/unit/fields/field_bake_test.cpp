@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -256,6 +257,76 @@ TEST(FieldIo, RefusesFilesItCannotUse) {
   }
   for (const std::string& p : {empty, junk, whole})
     std::filesystem::remove(p);
+}
+
+TEST(FieldIo, AGridTypeOfAnyDeclaredLengthGivesAShortMessage) {
+  // OpenVDB reads a grid's type as a string of the length the file declares and quotes it back
+  // when the type is unknown: a corrupt length once printed megabytes of the file's bytes.
+  const CapsuleField c = bakeCapsule(16);
+  BakedFields fields;
+  fields.bones.push_back(c.field);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "isoskin_long_type_test.vdb").string();
+  saveFields(path, fields);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string type = "Tree_float_5_4_3";
+  const size_t at = bytes.find(type);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_GE(at, 4u);
+  // The declared length grows to 20 MB: the string runs over the rest of the file.
+  const uint32_t length = 20u << 20;
+  std::memcpy(&bytes[at - 4], &length, 4);
+  { std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes; }
+  try {
+    loadFields(path);
+    ADD_FAILURE() << "a grid of a 20 MB type name loaded";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos);
+    EXPECT_LT(message.size(), path.size() + 400) << message.substr(0, 400);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(FieldIo, EveryTruncationIsRefusedWithAShortMessage) {
+  // At the end of a short file OpenVDB once took an unread string length (whatever the stack
+  // held), so a cut at the wrong byte allocated and printed up to 4 GB: cut everywhere.
+  const CapsuleField c = bakeCapsule(16);
+  BakedFields fields;
+  fields.bones.push_back(c.field);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string whole = (dir / "isoskin_cut_source_test.vdb").string();
+  const std::string cut = (dir / "isoskin_cut_test.vdb").string();
+  saveFields(whole, fields);
+  std::string bytes;
+  {
+    std::ifstream in(whole, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (size_t k = 1; k < 64; ++k) {
+    const size_t size = bytes.size() * k / 64;
+    { std::ofstream(cut, std::ios::binary | std::ios::trunc) << bytes.substr(0, size); }
+    try {
+      loadFields(cut);
+      ADD_FAILURE() << "a file cut at " << size << " of " << bytes.size() << " bytes loaded";
+    } catch (const InputError& e) {
+      EXPECT_LT(std::string(e.what()).size(), cut.size() + 400) << size;
+    }
+  }
+  std::filesystem::remove(whole);
+  std::filesystem::remove(cut);
+}
+
+TEST(FieldIo, LibraryMessagesAreCutAndPrintable) {
+  EXPECT_EQ(libraryMessage("short"), "short");
+  EXPECT_EQ(libraryMessage("a\nb\x01"
+                           "c"),
+            "a?b?c");
+  EXPECT_EQ(libraryMessage(std::string(1000, 'x').c_str(), 10), std::string(10, 'x') + "...");
 }
 
 // Signed volume of a closed mesh (positive when it faces outward) and its open-edge count.

@@ -23,6 +23,17 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// A third-party library's message (e.what()) cut to `limit` characters, non-printable bytes as
+/// '?': a corrupt file can make a library quote gigabytes of its bytes back (OpenVDB names a grid
+/// type of whatever length the file declares), and a message is for reading.
+inline std::string libraryMessage(const char* what, size_t limit = 240) {
+  std::string out;
+  for (const char* c = what; *c != '\0' && out.size() < limit; ++c)
+    out += (*c >= ' ' && *c <= '~') ? *c : '?';
+  if (what[out.size()] != '\0') out += "...";
+  return out;
+}
+
 /// The user asked to stop a long operation (Progress::wasInterrupted returned true).
 class Cancelled : public std::runtime_error {
  public:
