@@ -125,11 +125,11 @@ isoskin_cli_test(bake_bad_params 1 ARGS bake default --params ${tmp}/bad.json -o
 isoskin_cli_test(bake_missing_params 1 ARGS bake default --params ${tmp}/none.json -o ${tmp}/bad.vdb
                  STDERR "none.json")
 isoskin_cli_test(isosurface_all 0 ARGS isosurface ${tmp}/arm.vdb -o ${tmp}/arm_iso.obj
-                 REQUIRES arm_fields STDOUT "elbow.*shoulder.*wrote 2 surfaces")
+                 REQUIRES arm_fields STDOUT "shoulder.*elbow.*wrote 2 surfaces")
 isoskin_cli_test(isosurface_one_bone 0 ARGS isosurface ${tmp}/arm.vdb --bone elbow -o ${tmp}/elbow.obj
                  REQUIRES arm_fields STDOUT "elbow .*wrote 1 surfaces")
 isoskin_cli_test(isosurface_unknown_bone 1 ARGS isosurface ${tmp}/arm.vdb --bone knee -o ${tmp}/k.obj
-                 REQUIRES arm_fields STDERR "arm.vdb: no field for bone 'knee' \\(it has: elbow, shoulder\\)"
+                 REQUIRES arm_fields STDERR "arm.vdb: no field for bone 'knee' \\(it has: shoulder, elbow\\)"
                  NO_FILE ${tmp}/k.obj)
 isoskin_cli_test(isosurface_missing 1 ARGS isosurface ${tmp}/none.vdb -o ${tmp}/n.obj STDERR "none.vdb")
 isoskin_cli_test(isosurface_empty 1 ARGS isosurface ${tmp}/empty.vdb -o ${tmp}/n.obj

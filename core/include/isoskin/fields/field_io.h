@@ -20,7 +20,7 @@ void saveFields(const std::string& path, const BakedFields& fields);
 
 /// Reads a file written by saveFields. Throws InputError naming the file and the problem when it
 /// is missing, empty, not an OpenVDB file, truncated, lacks isoskin's metadata or a grid, or holds
-/// non-finite data.
+/// non-finite data. The bones come back in the order they were saved.
 BakedFields loadFields(const std::string& path);
 
 /// loadFields, then checks that the fields belong to `rig`: each bone's joint index exists and
