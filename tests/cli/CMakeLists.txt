@@ -117,6 +117,9 @@ isoskin_cli_test(bake_default 0 ARGS bake default -o ${tmp}/arm.vdb SETUP arm_fi
                  STDERR "fit and bake: 100%")
 isoskin_cli_test(bake_all_mode 0 ARGS bake default --samples all --h 0.07 --resolution 32
                  -o ${tmp}/arm_all.vdb STDOUT "shoulder +1218 +1 .*elbow +1218 +1 .*\\(all, resolution 32\\)")
+# Two dense 4876-unknown HRBF solves: two minutes in Debug and five under ASan, where they test
+# nothing the other bakes do not, so the asan stage of packaging/test leaves `heavy` out.
+set_tests_properties(cli.bake_all_mode PROPERTIES LABELS "cli;heavy")
 isoskin_cli_test(bake_bad_resolution 2 ARGS bake default --resolution 300 -o ${tmp}/bad.vdb
                  STDERR "resolution.*8 to 256" NO_FILE ${tmp}/bad.vdb)
 isoskin_cli_test(bake_bad_h 2 ARGS bake default --h 0.6 -o ${tmp}/bad.vdb STDERR "--h")
