@@ -107,13 +107,15 @@ class ImportTest : public QObject {
     QCOMPARE(got.wallSeconds, 180.0);
   }
 
-  // The worker waits 1.5 s before it reads the file: the event loop repaints meanwhile and the
-  // status bar shows the busy bar and Cancel, gone once the model is in place.
+  // The worker waits 4 s before it reads the file: the event loop runs meanwhile (a 20 ms timer
+  // ticks ten times well before the file is read, even under ASan on a loaded machine, where a
+  // repaint can take a few hundred ms) and the status bar shows the busy bar and Cancel, gone
+  // once the model is in place.
   void theUiRunsWhileAFileIsRead() {
     const std::string real = isoskin::importWorkerPath();
     QVERIFY(!real.empty());
     StandInWorker slow("slow_worker",
-                       "sleep 1.5\nexec '" + QString::fromStdString(real) + "' \"$@\"");
+                       "sleep 4\nexec '" + QString::fromStdString(real) + "' \"$@\"");
     QSignalSpy loaded(w.get(), &MainWindow::modelLoaded);
     int ticks = 0;
     QTimer tick;
@@ -129,9 +131,8 @@ class ImportTest : public QObject {
     QCOMPARE(bar->maximum(), 0);  // busy: the worker gives no percentage
     QVERIFY(cancel->isVisible() && cancel->isEnabled());
     QVERIFY(label->text().contains("triangle.gltf"));
-    QTest::qWait(500);
+    QTRY_VERIFY2_WITH_TIMEOUT(ticks >= 10, qPrintable(QString::number(ticks)), 3000);
     QVERIFY(w->isImporting());
-    QVERIFY2(ticks >= 10, qPrintable(QString::number(ticks)));
     expectTheArmStays();  // not replaced until the new one is read
     QVERIFY(waitForImport(*w));
     QCOMPARE(loaded.count(), 1);
