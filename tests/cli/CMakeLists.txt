@@ -318,13 +318,10 @@ add_test(NAME cli.writer_failures
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/writer_failures.sh ${cli} ${tmp}/writers)
 set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
 
-# The import sandbox on inputs that break Assimp itself (tests/data/fuzz/sandbox, see its
-# README): an assertion abort, a runaway allocation and a segfault in the importer each become
-# an error naming the file, exit 1, nothing written.
-set(sandbox_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox)
-isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${sandbox_data}/collada_assert_1743.dae
-                 --method lbs -o ${tmp}/assert.pc2 NO_FILE ${tmp}/assert.pc2
-                 STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
+# The import sandbox's abort, crash and limit paths are tested with stand-in workers
+# (tests/unit/rig/import_sandbox_test.cpp); the mutated model files that made Assimp itself
+# abort or allocate without end are not kept in the repository (they derive from the shared
+# models).
 isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
 isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")
 # Fuzz findings in isoskin's own loaders, fixed (tests/data/fuzz/README.md).
@@ -341,6 +338,3 @@ isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
 if(ISOSKIN_SANITIZE)
   set_tests_properties(cli.fuzz_fields_impossible_size PROPERTIES DISABLED TRUE)
 endif()
-isoskin_cli_test(sandbox_collada_runaway 1 ARGS info ${sandbox_data}/collada_runaway_allocation.dae
-                 --import-memory 256
-                 STDERR "collada_runaway_allocation.dae: reading it needs more memory than the import limit of 256 MiB")
