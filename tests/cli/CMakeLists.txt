@@ -161,7 +161,7 @@ isoskin_cli_test(bake_mannequiny 0 ARGS bake ${models}/mannequiny/mannequiny.glb
 isoskin_cli_test(diagnose_help 0 ARGS diagnose --help STDOUT "--frame.*--csv.*--json")
 isoskin_cli_test(diagnose_arm_bend 0 ARGS diagnose default --clip bend --frame last --top 5
                  --csv ${tmp}/diag.csv --json ${tmp}/diag.json
-                 STDOUT "clip bend frame 60.*2594 vertices.*contact [1-9].*vertex +bone.*wrote 2594 rows.*diag.json")
+                 STDOUT "clip bend frame 60.*2594 vertices.*contact [1-9].*vertex +bone.*new self-intersecting pairs: base [1-9][0-9]+, corrected 0 .the correction adds 0, removes [1-9].*wrote 2594 rows.*diag.json")
 isoskin_cli_test(diagnose_with_fields 0 ARGS diagnose default --clip bend --frame 30 --fields ${tmp}/arm.vdb
                  REQUIRES arm_fields STDOUT "clip bend frame 30.*correction magnitude")
 isoskin_cli_test(diagnose_fields_of_another_model 1 ARGS diagnose default --frame 0 --fields ${tmp}/fox.vdb
@@ -319,9 +319,20 @@ add_test(NAME cli.writer_failures
 set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
 
 # The import sandbox's abort, crash and limit paths are tested with stand-in workers
-# (tests/unit/rig/import_sandbox_test.cpp); the mutated model files that made Assimp itself
-# abort or allocate without end are not kept in the repository (they derive from the shared
-# models).
+# (tests/unit/rig/import_sandbox_test.cpp), and on a file that makes Assimp itself abort: it is
+# rebuilt here from the shared riggedSimple.dae by a recipe (tests/data/fuzz/README.md), since
+# the repository keeps no copy of a shared model.
+if(IS_DIRECTORY "${models}" AND Python3_Interpreter_FOUND)
+  add_test(NAME cli.sandbox_derive_collada_assert
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/data/fuzz/derive_input.py
+                   ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox/collada_assert_1743.json ${models}
+                   ${tmp}/collada_assert_1743.dae)
+  set_tests_properties(cli.sandbox_derive_collada_assert PROPERTIES LABELS cli
+                       FIXTURES_SETUP collada_assert PASS_REGULAR_EXPRESSION "wrote .*collada_assert")
+endif()
+isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${tmp}/collada_assert_1743.dae --method lbs
+                 -o ${tmp}/assert.pc2 MODELS REQUIRES collada_assert NO_FILE ${tmp}/assert.pc2
+                 STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
 isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
 isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")
 # Fuzz findings in isoskin's own loaders, fixed (tests/data/fuzz/README.md).
