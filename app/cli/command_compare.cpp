@@ -35,6 +35,7 @@ nlohmann::json resultJson(const MethodResult& r) {
                       {"frames", s.frames},
                       {"mean_volume_ratio", optionalJson(s.meanVolumeRatio)},
                       {"worst_volume_ratio", optionalJson(s.worstVolumeRatio)},
+                      {"mean_volume_error", optionalJson(s.meanVolumeError)},
                       {"mean_self_intersections", s.meanSelfIntersections},
                       {"max_self_intersections", s.maxSelfIntersections},
                       {"mean_edge_distortion", s.meanEdgeDistortion},
@@ -55,15 +56,15 @@ std::string percent(const std::optional<double>& ratio) {
 }
 
 void printTable(const std::vector<MethodResult>& results) {
-  std::printf("%-10s %7s %10s %10s %11s %9s %10s %10s %12s %12s\n", "method", "frames", "volume",
-              "worst vol", "self-int", "max s-i", "edge mean", "edge max", "max d(LBS)",
-              "mean d(LBS)");
+  std::printf("%-10s %7s %10s %10s %9s %11s %9s %10s %10s %12s %12s\n", "method", "frames",
+              "volume", "worst vol", "vol err", "self-int", "max s-i", "edge mean", "edge max",
+              "max d(LBS)", "mean d(LBS)");
   for (const MethodResult& r : results) {
     const QualitySummary& s = r.summary;
-    std::printf("%-10s %7zu %10s %10s %11.1f %9zu %10.4f %10.4f", r.method.c_str(), s.frames,
+    std::printf("%-10s %7zu %10s %10s %9s %11.1f %9zu %10.4f %10.4f", r.method.c_str(), s.frames,
                 percent(s.meanVolumeRatio).c_str(), percent(s.worstVolumeRatio).c_str(),
-                s.meanSelfIntersections, s.maxSelfIntersections, s.meanEdgeDistortion,
-                s.maxEdgeDistortion);
+                percent(s.meanVolumeError).c_str(), s.meanSelfIntersections, s.maxSelfIntersections,
+                s.meanEdgeDistortion, s.maxEdgeDistortion);
     if (s.displacement)
       std::printf(" %11.3f%% %11.3f%%\n", 100.0 * s.displacement->maxRelative,
                   100.0 * s.displacement->meanRelative);
@@ -72,7 +73,8 @@ void printTable(const std::vector<MethodResult>& results) {
   }
   std::printf(
       "volume: enclosed volume of the closed welded components relative to rest (mean "
-      "over frames; worst: farthest from 100%%); self-int: triangle pairs that intersect "
+      "over frames; worst: farthest from 100%%; vol err: mean of |V / V0 - 1|); self-int: triangle "
+      "pairs that intersect "
       "but do not at rest and share no vertex; edge: |l / l0 - 1|; d(LBS): displacement "
       "from LBS, %% of the rest diagonal\n");
 }

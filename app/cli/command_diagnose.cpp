@@ -54,6 +54,7 @@ Command addDiagnoseCommand(CLI::App& app) {
     std::printf("%s, %s, implicit from %s, %s\n", rig.name.c_str(), posed.description.c_str(),
                 baseMethodName(params.correction.base), correctionModeName(params.correction.mode));
     std::fputs(correctionSummaryText(rig, frame, summary, o->top).c_str(), stdout);
+    std::fputs(selfIntersectionText(rig, makeQualityRest(rig), frame, o->top).c_str(), stdout);
     if (!o->csv.empty()) {
       writeCorrectionsCsv(o->csv, rig, frame);
       std::printf("wrote %zu rows to %s\n", frame.corrections.size(), o->csv.c_str());

@@ -50,15 +50,25 @@ FieldSample composeBlendAt(const FieldSample& a, const FieldSample& b, double k,
   }
   // Contact with bulge.
   if (params.bulge && k < 1.0) {
-    // T = h P c(max), c(m) = 1 - (2m - 1)^2 for m > 1/2, else 1: full height up to the larger
-    // field's surface, fading deeper inside so that g <= 1.
+    // T = h P s c(max): c(m) = 1 - (2m - 1)^2 for m > 1/2, else 1: full height up to the larger
+    // field's surface, fading deeper inside so that g <= 1. s = smoothstep(0, 1/5, smaller
+    // field) keeps it near the other bone's surface: P alone is still 1/4 where the smaller
+    // field is 0.07, and the bulge there changes with the angle of the gradients, so skin far
+    // from any contact (a face over the torso's field) moved whenever the bones turned.
     const double h = (1.0 - k) * params.bulgeHeight;
     const double m = firstLarger ? f1 : f2;
     const double e = std::max(0.0, 2.0 * m - 1.0);
     const double inner = 1.0 - e * e, dInner = -4.0 * e;  // dc/dm
-    g += h * p * inner;
-    d1 += h * (dp1 * inner + (firstLarger ? p * dInner : 0.0));
-    d2 += h * (dp2 * inner + (firstLarger ? 0.0 : p * dInner));
+    constexpr double kReach = 0.2;
+    const double u = std::min(1.0, (firstLarger ? f2 : f1) / kReach);
+    const double win = u * u * (3.0 - 2.0 * u);
+    const double dWin = u < 1.0 ? 6.0 * u * (1.0 - u) / kReach : 0.0;  // ds/d(smaller)
+    const double t = p * win;
+    g += h * t * inner;
+    d1 += h *
+          ((dp1 * win + (firstLarger ? 0.0 : p * dWin)) * inner + (firstLarger ? t * dInner : 0.0));
+    d2 += h *
+          ((dp2 * win + (firstLarger ? p * dWin : 0.0)) * inner + (firstLarger ? 0.0 : t * dInner));
   }
   FieldSample out;
   out.value = g;

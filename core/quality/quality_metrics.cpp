@@ -106,6 +106,20 @@ DisplacementStats measureDisplacement(const std::vector<glm::vec3>& posed,
   return s;
 }
 
+std::vector<TrianglePair> newIntersectingPairs(const QualityRest& rest,
+                                               const std::vector<glm::vec3>& posed) {
+  requireSize(posed.size(), rest.vertexCount, "the posed mesh");
+  std::vector<TrianglePair> pairs =
+      intersectingTrianglePairs(posed, rest.triangles, rest.weldedTriangles);
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                             [&](const TrianglePair& p) {
+                               return std::binary_search(rest.restIntersections.begin(),
+                                                         rest.restIntersections.end(), p);
+                             }),
+              pairs.end());
+  return pairs;
+}
+
 QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::vec3>& posed,
                               const std::vector<glm::vec3>& reference) {
   requireSize(posed.size(), rest.vertexCount, "the posed mesh");
@@ -121,11 +135,7 @@ QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::ve
   if (anyClosed && rest.restClosedVolume != 0.0)
     m.volumeRatio = m.closedVolume / rest.restClosedVolume;
 
-  const std::vector<TrianglePair> pairs =
-      intersectingTrianglePairs(posed, rest.triangles, rest.weldedTriangles);
-  for (const TrianglePair& p : pairs)
-    if (!std::binary_search(rest.restIntersections.begin(), rest.restIntersections.end(), p))
-      ++m.selfIntersections;
+  m.selfIntersections = newIntersectingPairs(rest, posed).size();
 
   size_t counted = 0;
   double sum = 0.0;
@@ -149,12 +159,13 @@ QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
   QualitySummary s;
   s.frames = frames.size();
   if (frames.empty()) return s;
-  double volumeSum = 0.0, pairSum = 0.0, edgeSum = 0.0, dispMeanSum = 0.0;
+  double volumeSum = 0.0, volumeErrorSum = 0.0, pairSum = 0.0, edgeSum = 0.0, dispMeanSum = 0.0;
   size_t volumeFrames = 0, dispFrames = 0;
   DisplacementStats disp;
   for (const QualityMetrics& m : frames) {
     if (m.volumeRatio) {
       volumeSum += *m.volumeRatio;
+      volumeErrorSum += std::abs(*m.volumeRatio - 1.0);
       ++volumeFrames;
       if (!s.worstVolumeRatio ||
           std::abs(*m.volumeRatio - 1.0) > std::abs(*s.worstVolumeRatio - 1.0))
@@ -173,7 +184,10 @@ QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
     }
   }
   const double n = static_cast<double>(frames.size());
-  if (volumeFrames > 0) s.meanVolumeRatio = volumeSum / static_cast<double>(volumeFrames);
+  if (volumeFrames > 0) {
+    s.meanVolumeRatio = volumeSum / static_cast<double>(volumeFrames);
+    s.meanVolumeError = volumeErrorSum / static_cast<double>(volumeFrames);
+  }
   s.meanSelfIntersections = pairSum / n;
   s.meanEdgeDistortion = edgeSum / n;
   if (dispFrames > 0) {

@@ -2,8 +2,8 @@
 """The real-characters quality table (issue: implicit skinning that beats LBS, DQS and Delta Mush).
 
 For each clip, `isoskin-cli compare --json` with default parameters gives, per method (LBS, DQS,
-Delta Mush, implicit): mean new self-intersecting triangle pairs per frame, volume error (mean
-|V/V0 - 1| of the closed components), mean and max edge distortion. The targets for implicit:
+Delta Mush, implicit): mean new self-intersecting triangle pairs per frame, volume error (the mean over
+frames of |V/V0 - 1|, V the volume of the closed components), mean and max edge distortion. The targets for implicit:
   si     mean self-intersections strictly the fewest of the four (or 0);
   vol    volume error at most DQS's + 0.5 points;
   emax   max edge distortion at most 1.25 x the larger of LBS's and DQS's;
@@ -60,8 +60,8 @@ def misses(m):
     out = []
     if si["implicit"] > 0 and si["implicit"] >= min(si[k] for k in METHODS if k != "implicit"):
         out.append("si")
-    vi, vd = m["implicit"]["mean_volume_ratio"], m["dqs"]["mean_volume_ratio"]
-    if vi is not None and vd is not None and abs(vi - 1) > abs(vd - 1) + 0.005:
+    vi, vd = m["implicit"]["mean_volume_error"], m["dqs"]["mean_volume_error"]
+    if vi is not None and vd is not None and vi > vd + 0.005:
         out.append("vol")
     if m["implicit"]["max_edge_distortion"] > 1.25 * max(m["lbs"]["max_edge_distortion"],
                                                          m["dqs"]["max_edge_distortion"]):
@@ -72,8 +72,8 @@ def misses(m):
 
 
 def cell(x):
-    v = x["mean_volume_ratio"]
-    vol = "n/a" if v is None else f"{100 * abs(v - 1):.2f}%"
+    v = x["mean_volume_error"]
+    vol = "n/a" if v is None else f"{100 * v:.2f}%"
     return (f"{x['mean_self_intersections']:.1f} / {vol} / {x['mean_edge_distortion']:.3f} / "
             f"{x['max_edge_distortion']:.2f}")
 

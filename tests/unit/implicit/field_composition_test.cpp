@@ -125,6 +125,17 @@ TEST(FieldComposition, BlendsWhereGradientsAgreeAndUnitesWhereTheyOppose) {
   EXPECT_DOUBLE_EQ(compose(CompositionOperator::Max, a, agree, flat).value, 0.45);
 }
 
+// The bulge is a contact's: where the other field is far from its surface it adds next to
+// nothing, so skin far from any contact does not move when the gradients' angle changes.
+TEST(FieldComposition, TheBulgeStaysNearTheOtherSurface) {
+  const CompositionParams withBulge;
+  const FieldSample own = sample(0.48, {1, 0, 0});
+  const double far = composeBlend(own, sample(0.07, {-1, 0, 0}), withBulge).value - 0.48;
+  const double near = composeBlend(own, sample(0.4, {-1, 0, 0}), withBulge).value - 0.48;
+  EXPECT_LT(far, 0.1 * withBulge.bulgeHeight);
+  EXPECT_GT(near, 0.75 * withBulge.bulgeHeight);
+}
+
 TEST(GlobalField, PairsAreNeighbouringBonesAndFarFromTheJointItIsMax) {
   const Rig arm = makeArmRig();
   const BakedFields fields = fitAndBakeFields(arm, ImplicitSkinningParams{});

@@ -209,7 +209,8 @@ TEST(QualityMetrics, SummaryOverFrames) {
   const QualitySummary s = summariseQuality(frames);
   EXPECT_EQ(s.frames, 3u);
   EXPECT_NEAR(*s.meanVolumeRatio, 2.95 / 3.0, 1e-12);
-  EXPECT_NEAR(*s.worstVolumeRatio, 0.9, 1e-12);  // farthest from 1
+  EXPECT_NEAR(*s.worstVolumeRatio, 0.9, 1e-12);        // farthest from 1
+  EXPECT_NEAR(*s.meanVolumeError, 0.15 / 3.0, 1e-12);  // the gain does not cancel the loss
   EXPECT_NEAR(s.meanSelfIntersections, 5.0, 1e-12);
   EXPECT_EQ(s.maxSelfIntersections, 10u);
   EXPECT_NEAR(s.meanEdgeDistortion, 0.3, 1e-12);
@@ -222,6 +223,7 @@ TEST(QualityMetrics, SummaryOverFrames) {
 
   std::vector<QualityMetrics> open(2);
   EXPECT_FALSE(summariseQuality(open).meanVolumeRatio.has_value());
+  EXPECT_FALSE(summariseQuality(open).meanVolumeError.has_value());
   EXPECT_FALSE(summariseQuality(open).displacement.has_value());
   EXPECT_EQ(summariseQuality({}).frames, 0u);
 }

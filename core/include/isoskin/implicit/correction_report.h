@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "isoskin/implicit/correction.h"
+#include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/rig.h"
 
 namespace isoskin {
@@ -45,6 +46,14 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
 /// residuals and iterations, then the `top` most corrected vertices.
 std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
                                   const CorrectionSummary& summary, size_t top);
+
+/// Where the correction adds or removes self-intersections: the new pairs (quality_metrics.h)
+/// of the base skin and of the corrected one (base + displacement), and the pairs it adds
+/// grouped by the dominant bones of their two triangles, largest groups first (at most `top`),
+/// each with its stop reasons over the pairs' vertices and its most corrected vertex, the one to
+/// look at with the per-vertex table.
+std::string selfIntersectionText(const Rig& rig, const QualityRest& rest,
+                                 const CorrectionFrame& frame, size_t top);
 
 /// The table, one row per file vertex: vertex, welded, bone (dominant joint), rest_iso,
 /// base_x/y/z, final_x/y/z, dx/dy/dz, magnitude, relative, iterations, stop, residual,

@@ -38,15 +38,18 @@ class BlendController {
 };
 
 /// The gradient-based blend with the controller held at `k` (0 union .. 1 blend):
-///   g = max(f1, f2) + k B(f1, f2) + (1 - k) [bulge] H P(f1, f2) c(max(f1, f2)), where
+///   g = max(f1, f2) + k B(f1, f2) + (1 - k) [bulge] H P(f1, f2) s(min(f1, f2)) c(max(f1, f2)),
+///   where
 ///   P = 16 f1 (1 - f1) f2 (1 - f2)            (1 where both fields are 1/2, 0 where either is
 ///                                              0 or 1, so g = max far from the joint),
 ///   w = blendWidth P, delta = |f1 - f2|,
 ///   B = (w - delta)^2 / (4 w) for delta < w, else 0  (a C1 smooth max of width w),
 ///   H = bulgeHeight, the contact-with-bulge term of Vaillant et al. 2013, Sec. 5: where the
 ///   gradients oppose (k = 0) the field is raised near the other bone's surface, so the skin
-///   swells around the crease; c(m) = 1 - (2m - 1)^2 above m = 1/2 (else 1) fades it deeper
-///   inside the larger field.
+///   swells around the crease; s(m) = smoothstep(0, 1/5, m) keeps the swell near the other
+///   bone's surface (P alone still gives a quarter of it where the other field is 0.07, far
+///   from any contact); c(m) = 1 - (2m - 1)^2 above m = 1/2 (else 1) fades it deeper inside the
+///   larger field.
 /// g stays in [0, 1] for the parameter ranges params.cpp allows (blendWidth <= 1,
 /// bulgeHeight <= 0.42), is continuous, and C1 away from the union's crease f1 = f2 at k < 1.
 FieldSample composeBlendAt(const FieldSample& a, const FieldSample& b, double k,

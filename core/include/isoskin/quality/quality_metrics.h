@@ -93,15 +93,24 @@ struct QualityMetrics {
 QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::vec3>& posed,
                               const std::vector<glm::vec3>& reference = {});
 
+/// The pairs of triangles (indices into rest.triangles) that intersect in `posed`, share no
+/// welded vertex and did not intersect at rest: what QualityMetrics::selfIntersections counts.
+/// Sorted.
+std::vector<TrianglePair> newIntersectingPairs(const QualityRest& rest,
+                                               const std::vector<glm::vec3>& posed);
+
 /// Statistics over the frames of a sequence.
 struct QualitySummary {
   size_t frames = 0;
   std::optional<double> meanVolumeRatio;   // mean over frames; empty when n/a
   std::optional<double> worstVolumeRatio;  // the frame's ratio farthest from 1
-  double meanSelfIntersections = 0.0;      // mean over frames
-  size_t maxSelfIntersections = 0;         // max over frames
-  double meanEdgeDistortion = 0.0;         // mean over frames of each frame's mean
-  double maxEdgeDistortion = 0.0;          // max over frames of each frame's max
+  /// Mean over frames of |ratio - 1|: a clip that gains 4% in some frames and loses 4% in
+  /// others has a mean ratio of 1 but an error of 4%.
+  std::optional<double> meanVolumeError;
+  double meanSelfIntersections = 0.0;  // mean over frames
+  size_t maxSelfIntersections = 0;     // max over frames
+  double meanEdgeDistortion = 0.0;     // mean over frames of each frame's mean
+  double maxEdgeDistortion = 0.0;      // max over frames of each frame's max
   /// max: max over frames of each frame's max; mean: mean over frames of each frame's mean.
   std::optional<DisplacementStats> displacement;
 };
