@@ -319,20 +319,27 @@ add_test(NAME cli.writer_failures
 set_tests_properties(cli.writer_failures PROPERTIES LABELS cli TIMEOUT 300)
 
 # The import sandbox's abort, crash and limit paths are tested with stand-in workers
-# (tests/unit/rig/import_sandbox_test.cpp), and on a file that makes Assimp itself abort: it is
-# rebuilt here from the shared riggedSimple.dae by a recipe (tests/data/fuzz/README.md), since
-# the repository keeps no copy of a shared model.
-if(IS_DIRECTORY "${models}" AND Python3_Interpreter_FOUND)
-  add_test(NAME cli.sandbox_derive_collada_assert
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/data/fuzz/derive_input.py
-                   ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox/collada_assert_1743.json ${models}
-                   ${tmp}/collada_assert_1743.dae)
-  set_tests_properties(cli.sandbox_derive_collada_assert PROPERTIES LABELS cli
-                       FIXTURES_SETUP collada_assert PASS_REGULAR_EXPRESSION "wrote .*collada_assert")
-endif()
+# (tests/unit/rig/import_sandbox_test.cpp), and on files that make Assimp itself abort or
+# allocate without end: each is rebuilt here from a shared model by a recipe
+# (tests/data/fuzz/README.md), since the repository keeps no copy of a shared model.
+function(isoskin_sandbox_input name)
+  if(IS_DIRECTORY "${models}" AND Python3_Interpreter_FOUND)
+    add_test(NAME cli.sandbox_derive_${name}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/data/fuzz/derive_input.py
+                     ${PROJECT_SOURCE_DIR}/tests/data/fuzz/sandbox/${name}.json ${models}
+                     ${tmp}/${name}.dae)
+    set_tests_properties(cli.sandbox_derive_${name} PROPERTIES LABELS cli FIXTURES_SETUP ${name}
+                         PASS_REGULAR_EXPRESSION "wrote .*${name}")
+  endif()
+endfunction()
+isoskin_sandbox_input(collada_assert_1743)
 isoskin_cli_test(sandbox_collada_assert 1 ARGS deform ${tmp}/collada_assert_1743.dae --method lbs
-                 -o ${tmp}/assert.pc2 MODELS REQUIRES collada_assert NO_FILE ${tmp}/assert.pc2
+                 -o ${tmp}/assert.pc2 MODELS REQUIRES collada_assert_1743 NO_FILE ${tmp}/assert.pc2
                  STDERR "collada_assert_1743.dae: the importer \\(Assimp\\) gave up on the file and aborted: ai_assert failure in ./code/AssetLib/Collada/ColladaLoader.cpp\\(1743\\): pos < pData.mValues.size\\(\\)")
+isoskin_sandbox_input(collada_runaway_allocation)
+isoskin_cli_test(sandbox_collada_runaway 1 ARGS info ${tmp}/collada_runaway_allocation.dae
+                 --import-memory 256 MODELS REQUIRES collada_runaway_allocation
+                 STDERR "collada_runaway_allocation.dae: reading it needs more memory than the import limit of 256 MiB")
 isoskin_cli_test(import_memory_option 2 ARGS info default --import-memory 1 STDERR "import-memory")
 isoskin_cli_test(import_seconds_option 2 ARGS info default --import-seconds 0 STDERR "import-seconds")
 # Fuzz findings in isoskin's own loaders, fixed (tests/data/fuzz/README.md).

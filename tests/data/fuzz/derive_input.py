@@ -4,11 +4,10 @@ recipe, not a copy of the model (tests/data/fuzz/README.md).
 
 usage: derive_input.py RECIPE.json MODELS_DIR OUT
 
-The recipe names the source ("source", relative to MODELS_DIR) and its SHA-256, the source lines
-to keep ("keep": [first, last] ranges, 0-based, inclusive, in order, lines split at b"\\n") and
-the bytes to change after that ("edits": [line of the output, column, new byte value]). Exits
-with "SKIPPED: ..." and 0 when the source is absent; 1 when it is not the file the recipe was
-made from.
+The recipe names the source ("source", relative to MODELS_DIR) and its SHA-256, and lists the
+output's "pieces" in order: [start, end] is the source's bytes start..end-1, [b] one byte of
+value b (a mutated byte). Exits 0 with "SKIPPED: ..." when the source is absent, 1 when it is
+not the file the recipe was made from. The output is written to a temporary file and renamed.
 """
 import hashlib
 import json
@@ -27,15 +26,12 @@ def main():
     if hashlib.sha256(data).hexdigest() != recipe["sha256"]:
         print(f"{source}: not the file {recipe_path} was made from (SHA-256 differs)")
         return 1
-    lines = data.split(b"\n")
-    kept = [bytearray(lines[i]) for first, last in recipe["keep"] for i in range(first, last + 1)]
-    for line, column, value in recipe["edits"]:
-        kept[line][column] = value
+    derived = b"".join(bytes(p) if len(p) == 1 else data[p[0]:p[1]] for p in recipe["pieces"])
     tmp = out + ".tmp"
     with open(tmp, "wb") as f:
-        f.write(b"\n".join(bytes(k) for k in kept))
+        f.write(derived)
     os.replace(tmp, out)
-    print(f"wrote {out} ({os.path.getsize(out)} bytes) from {recipe['source']}")
+    print(f"wrote {out} ({len(derived)} bytes) from {recipe['source']}")
     return 0
 
 
