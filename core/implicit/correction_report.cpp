@@ -31,6 +31,59 @@ void checkSizes(const Rig& rig, const CorrectionFrame& frame) {
     throw InputError(rig.name, "the correction table does not match the mesh's vertex count");
 }
 
+// The pairs grouped by the dominant bones of their two triangles, largest groups first, as
+// table rows: the bones, the count, the group's most corrected vertex and its stop reasons.
+std::string pairGroupsText(const Rig& rig, const QualityRest& rest, const CorrectionFrame& frame,
+                           const std::vector<TrianglePair>& pairs, const char* what, size_t top) {
+  struct Group {
+    size_t pairs = 0;
+    std::array<size_t, kStopReasonCount> stops{};
+    size_t worst = 0;  // most corrected vertex of the group's pairs
+  };
+  const std::vector<std::string> bones = dominantNames(rig);
+  std::map<std::pair<std::string, std::string>, Group> groups;
+  for (const TrianglePair& p : pairs) {
+    const glm::uvec3& a = rest.triangles[p.first];
+    const glm::uvec3& b = rest.triangles[p.second];
+    std::pair<std::string, std::string> key{bones[a.x], bones[b.x]};
+    if (key.second < key.first) std::swap(key.first, key.second);
+    const bool fresh = groups.find(key) == groups.end();
+    Group& g = groups[key];
+    ++g.pairs;
+    for (const glm::uvec3& t : {a, b})
+      for (int k = 0; k < 3; ++k) {
+        const size_t v = t[k];
+        ++g.stops[static_cast<size_t>(frame.corrections[v].stop)];
+        if (fresh || frame.corrections[v].magnitude > frame.corrections[g.worst].magnitude)
+          g.worst = v;
+      }
+  }
+  std::vector<std::pair<std::pair<std::string, std::string>, Group>> order(groups.begin(),
+                                                                           groups.end());
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& x, const auto& y) { return x.second.pairs > y.second.pairs; });
+  std::string out;
+  if (order.empty() || top == 0) return out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-20s %-20s %6s %-8s %s\n", "bone", "bone", what, "worst v",
+                "stops of their vertices");
+  out += line;
+  for (size_t i = 0; i < std::min(top, order.size()); ++i) {
+    const Group& g = order[i].second;
+    std::snprintf(line, sizeof line, "%-20.20s %-20.20s %6zu %-8zu", order[i].first.first.c_str(),
+                  order[i].first.second.c_str(), g.pairs, g.worst);
+    out += line;
+    for (int r = 0; r < kStopReasonCount; ++r)
+      if (g.stops[size_t(r)] > 0) {
+        std::snprintf(line, sizeof line, " %s %zu", stopReasonName(StopReason(r)),
+                      g.stops[size_t(r)]);
+        out += line;
+      }
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 CorrectionSummary summariseCorrections(const std::vector<Correction>& corrections,
@@ -120,65 +173,20 @@ std::string selfIntersectionText(const Rig& rig, const QualityRest& rest,
     corrected[v] = frame.base[v] + frame.corrections[v].displacement;
   const std::vector<TrianglePair> before = newIntersectingPairs(rest, frame.base);
   const std::vector<TrianglePair> after = newIntersectingPairs(rest, corrected);
-  std::vector<TrianglePair> added, removed;
+  std::vector<TrianglePair> added, removed, kept;
   std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
                       std::back_inserter(added));
   std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
                       std::back_inserter(removed));
-
-  struct Group {
-    size_t pairs = 0;
-    std::array<size_t, kStopReasonCount> stops{};
-    size_t worst = 0;  // most corrected vertex of the group's pairs
-  };
-  const std::vector<std::string> bones = dominantNames(rig);
-  std::map<std::pair<std::string, std::string>, Group> groups;
-  for (const TrianglePair& p : added) {
-    const glm::uvec3& a = rest.triangles[p.first];
-    const glm::uvec3& b = rest.triangles[p.second];
-    std::pair<std::string, std::string> key{bones[a.x], bones[b.x]};
-    if (key.second < key.first) std::swap(key.first, key.second);
-    const bool fresh = groups.find(key) == groups.end();
-    Group& g = groups[key];
-    ++g.pairs;
-    for (const glm::uvec3& t : {a, b})
-      for (int k = 0; k < 3; ++k) {
-        const size_t v = t[k];
-        ++g.stops[static_cast<size_t>(frame.corrections[v].stop)];
-        if (fresh || frame.corrections[v].magnitude > frame.corrections[g.worst].magnitude)
-          g.worst = v;
-      }
-  }
-  std::vector<std::pair<std::pair<std::string, std::string>, Group>> order(groups.begin(),
-                                                                           groups.end());
-  std::stable_sort(order.begin(), order.end(),
-                   [](const auto& x, const auto& y) { return x.second.pairs > y.second.pairs; });
-
-  std::string out;
-  char line[512];
+  std::set_intersection(before.begin(), before.end(), after.begin(), after.end(),
+                        std::back_inserter(kept));
+  char line[256];
   std::snprintf(line, sizeof line,
                 "new self-intersecting pairs: base %zu, corrected %zu (the correction adds %zu, "
-                "removes %zu)\n",
-                before.size(), after.size(), added.size(), removed.size());
-  out += line;
-  if (order.empty() || top == 0) return out;
-  std::snprintf(line, sizeof line, "%-20s %-20s %6s %-8s %s\n", "bone", "bone", "added", "worst v",
-                "stops of their vertices");
-  out += line;
-  for (size_t i = 0; i < std::min(top, order.size()); ++i) {
-    const Group& g = order[i].second;
-    std::snprintf(line, sizeof line, "%-20.20s %-20.20s %6zu %-8zu", order[i].first.first.c_str(),
-                  order[i].first.second.c_str(), g.pairs, g.worst);
-    out += line;
-    for (int r = 0; r < kStopReasonCount; ++r)
-      if (g.stops[size_t(r)] > 0) {
-        std::snprintf(line, sizeof line, " %s %zu", stopReasonName(StopReason(r)),
-                      g.stops[size_t(r)]);
-        out += line;
-      }
-    out += "\n";
-  }
-  return out;
+                "removes %zu, leaves %zu)\n",
+                before.size(), after.size(), added.size(), removed.size(), kept.size());
+  return line + pairGroupsText(rig, rest, frame, added, "added", top) +
+         pairGroupsText(rig, rest, frame, kept, "left", top);
 }
 
 void writeCorrectionsCsv(const std::string& path, const Rig& rig, const CorrectionFrame& frame) {

@@ -115,18 +115,19 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
                                              std::abs(own.value - 0.5))) *
                            smoothstep(cosZero, cosFull, cosAngle));
   }
-  // Diffuse: each round moves a vertex halfway between its ring average and the smaller of
-  // that average and itself, so an untrusted vertex lowers its neighbours more than a trusted
-  // one raises them.
+  // Spread: the trust of a vertex is at most its neighbours' plus 1 / (rings + 1), so it rises
+  // from untrusted skin to full over rings + 1 edges (no seam), and it is never raised: a
+  // vertex its fields do not explain keeps its base position (averaging gave such vertices a
+  // third of their correction: the male's thumb, rest iso 0.79, took 0.4 of a 0.9-unit contact
+  // jump and folded).
+  const float step = 1.0f / static_cast<float>(params.confidenceRings + 1);
   std::vector<float> next(n);
-  for (int round = 0; round < params.confidenceRings; ++round) {
+  for (int round = 0; round <= params.confidenceRings; ++round) {
     for (size_t w = 0; w < n; ++w) {
-      double sum = b.confidence[w];
-      const uint32_t lo = mesh.neighbours.offsets[w], hi = mesh.neighbours.offsets[w + 1];
-      for (uint32_t k = lo; k < hi; ++k)
-        sum += b.confidence[mesh.neighbours.ids[k]];
-      const double mean = sum / static_cast<double>(hi - lo + 1);
-      next[w] = static_cast<float>(0.5 * (std::min<double>(b.confidence[w], mean) + mean));
+      float c = b.confidence[w];
+      for (uint32_t k = mesh.neighbours.offsets[w]; k < mesh.neighbours.offsets[w + 1]; ++k)
+        c = std::min(c, b.confidence[mesh.neighbours.ids[k]] + step);
+      next[w] = c;
     }
     b.confidence.swap(next);
   }

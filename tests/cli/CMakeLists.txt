@@ -161,7 +161,7 @@ isoskin_cli_test(bake_mannequiny 0 ARGS bake ${models}/mannequiny/mannequiny.glb
 isoskin_cli_test(diagnose_help 0 ARGS diagnose --help STDOUT "--frame.*--csv.*--json")
 isoskin_cli_test(diagnose_arm_bend 0 ARGS diagnose default --clip bend --frame last --top 5
                  --csv ${tmp}/diag.csv --json ${tmp}/diag.json
-                 STDOUT "clip bend frame 60.*2594 vertices.*contact [1-9].*vertex +bone.*new self-intersecting pairs: base [1-9][0-9]+, corrected 0 .the correction adds 0, removes [1-9].*wrote 2594 rows.*diag.json")
+                 STDOUT "clip bend frame 60.*2594 vertices.*contact [1-9].*vertex +bone.*new self-intersecting pairs: base [1-9][0-9]+, corrected 0 .the correction adds 0, removes [1-9][0-9]*, leaves 0.*wrote 2594 rows.*diag.json")
 isoskin_cli_test(diagnose_with_fields 0 ARGS diagnose default --clip bend --frame 30 --fields ${tmp}/arm.vdb
                  REQUIRES arm_fields STDOUT "clip bend frame 30.*correction magnitude")
 isoskin_cli_test(diagnose_fields_of_another_model 1 ARGS diagnose default --frame 0 --fields ${tmp}/fox.vdb

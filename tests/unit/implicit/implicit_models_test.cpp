@@ -133,9 +133,9 @@ TEST(ImplicitOnRigidParts, ComponentsBoundToOneBoneMoveRigidly) {
   EXPECT_GT(checked, 100u);
 }
 
-// The confidence has no seams: across every welded edge of the male's body it changes by less
-// than half its range, so corrected and uncorrected skin meet smoothly; and it keeps a real
-// share of the correction on average.
+// The confidence has no seams: across every welded edge of the male's body it changes by at
+// most 1 / (confidence_rings + 1), so corrected and uncorrected skin meet smoothly; and it keeps
+// a real share of the correction on average.
 TEST(ImplicitOnModelsConfidence, SmoothAcrossEdges) {
   ISOSKIN_REQUIRE_MODELS();
   ImportReport report;
@@ -156,7 +156,7 @@ TEST(ImplicitOnModelsConfidence, SmoothAcrossEdges) {
   mean /= double(c.size());
   std::printf("male: largest confidence step across an edge %.3f; mean %.3f; %zu of %zu at 0\n",
               jump, mean, none, c.size());
-  EXPECT_LT(jump, 0.5f);
+  EXPECT_LE(jump, 1.0f / float(params.correction.confidenceRings + 1) + 1e-6f);
   EXPECT_GT(mean, 0.3);
 }
 

@@ -121,8 +121,10 @@ struct CorrectionParams {
   /// within confidence_iso_full of 1/2, none beyond confidence_iso_zero (t_r is flat there and
   /// the field says little about the skin), smooth in between; times full while the field's
   /// outward gradient is within confidence_normal_full_degrees of the mesh normal, none beyond
-  /// confidence_normal_zero_degrees. Diffused over confidence_rings one-rings, so there is no
-  /// seam between corrected and uncorrected skin. Each vertex's correction is scaled by it.
+  /// confidence_normal_zero_degrees. Then capped at a neighbour's plus 1 / (confidence_rings +
+  /// 1), so it rises from untrusted to full skin over confidence_rings + 1 edges (no seam
+  /// between corrected and uncorrected skin) and is never raised (skin the fields do not
+  /// explain is not corrected). Each vertex's correction is scaled by it.
   double confidenceIsoFull = 0.05;
   double confidenceIsoZero = 0.15;
   double confidenceNormalFullDegrees = 30.0;

@@ -49,9 +49,9 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
 
 /// Where the correction adds or removes self-intersections: the new pairs (quality_metrics.h)
 /// of the base skin and of the corrected one (base + displacement), and the pairs it adds
-/// grouped by the dominant bones of their two triangles, largest groups first (at most `top`),
-/// each with its stop reasons over the pairs' vertices and its most corrected vertex, the one to
-/// look at with the per-vertex table.
+/// and the base's pairs it leaves, each grouped by the dominant bones of their two triangles,
+/// largest groups first (at most `top`), with the stop reasons over the pairs' vertices and the
+/// most corrected vertex, the one to look at with the per-vertex table.
 std::string selfIntersectionText(const Rig& rig, const QualityRest& rest,
                                  const CorrectionFrame& frame, size_t top);
 

@@ -19,9 +19,10 @@
 //
 // Confidence in [0, 1]: how well the own fields explain the skin at rest, from the distance of
 // the rest iso value to 1/2 (where t_r is steep and the iso-surface follows the skin) and from
-// the angle between the field's outward gradient and the mesh normal; then diffused over the
-// one-rings so corrected and uncorrected neighbours meet without a seam. The correction of a
-// vertex is scaled by it.
+// the angle between the field's outward gradient and the mesh normal; then capped at each
+// neighbour's plus 1 / (confidence_rings + 1), so corrected and uncorrected neighbours meet
+// without a seam, and never raised, so skin the fields do not explain keeps its base position.
+// The correction of a vertex is scaled by it.
 //
 // Frames: rest positions in the model rest frame; all indices are welded vertex ids
 // (Rig::welding) and bone indices of BakedFields::bones.
