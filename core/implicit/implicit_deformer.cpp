@@ -91,24 +91,8 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   neighbours_ = mesh->neighbours;
   binding_ = bindSkin(rig, *mesh, *field_, params_.correction);
 
-  // Rest tangent planes: the own fields' gradient where it is not flat (the plane the
-  // relaxation will use when posed), the mesh normal elsewhere.
-  const size_t n = representative_.size();
   const std::vector<glm::dvec3> rest(mesh->positions.begin(), mesh->positions.end());
-  std::vector<glm::dvec3> normals(n);
-  GlobalField::Evaluator eval(*field_);
-  for (size_t w = 0; w < n; ++w) {
-    const GlobalSample s =
-        binding_.bones[w].empty() ? GlobalSample{} : eval.evaluate(rest[w], binding_.bones[w]);
-    const double g = glm::length(s.gradient);
-    if (g > params_.correction.flatGradient / binding_.radius[w]) {
-      normals[w] = -s.gradient / g;  // outward
-    } else {
-      const glm::dvec3 m(mesh->normals[w]);
-      normals[w] = glm::length(m) > 0.0 ? glm::normalize(m) : glm::dvec3(0, 0, 1);
-    }
-  }
-  rings_ = meanValueWeights(*mesh, rest, normals);
+  rings_ = meanValueWeights(*mesh, rest, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
   if (params_.correction.mode == CorrectionMode::Tracking)
     tracker_ = std::make_unique<IsoTracker>(rig_, *this);
@@ -166,9 +150,10 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
     // Interpenetration: another bone's field exceeds the field of the vertex's home bone where
     // their gradients oppose (a crease between own bones, or an obstacle: a bone outside the
     // own ones whose field reaches farther into the vertex than at rest). The vertex belongs on
-    // the contact surface f_home = f_other, on its own side: Newton steps on f_other - f_home
-    // to zero, then the gap. Returns false (and leaves x) when this is not a contact; with
-    // `obstaclesOnly`, only obstacles count.
+    // the contact surface, on its own side: f_home = f_other for a crease, f_other - f_home =
+    // its rest excess + obstacle_tolerance for an obstacle (where that contact starts). Newton
+    // steps on f_other - f_home to that target, then the gap. Returns false (and leaves x) when
+    // this is not a contact; with `obstaclesOnly`, only obstacles count.
     const int home = binding_.home[w];
     const double obstacleLimit = binding_.excess[w] + c.obstacleTolerance;
     auto inContact = [&](glm::dvec3& x, GlobalSample& atX, bool obstaclesOnly, int forced) {
@@ -188,6 +173,12 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
         otherBone = atX.bone;
       }
       if (home < 0 || otherBone < 0 || otherBone == home) return false;
+      // The surface an obstacle's contact holds the vertex to: where the obstacle exceeds the
+      // home field by as much as it may before contact starts, so the onset moves nothing.
+      // (Onto f_other = f_home, the onset jumped: a mannequin's thigh vertex under the calf's
+      // field, already 0.1 above the thigh's at rest, went 5 edge lengths in one frame.)
+      const double target =
+          ownsBone(binding_, w, static_cast<uint16_t>(otherBone)) ? 0.0 : obstacleLimit;
       const size_t other = static_cast<size_t>(otherBone);
       FieldSample own = local.eval.boneField(static_cast<size_t>(home), x);
       FieldSample oth = local.eval.boneField(other, x);
@@ -197,7 +188,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
         return false;
       glm::dvec3 y = x;
       for (int k = 0; k < c.stepsPerRound; ++k) {
-        const double dv = oth.value - own.value;
+        const double dv = oth.value - own.value - target;
         const glm::dvec3 dg = oth.gradient - own.gradient;
         const double dg2 = glm::dot(dg, dg);
         if (std::abs(dv) < c.epsilon || !(dg2 > flat * flat)) break;

@@ -83,6 +83,7 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
   b.excess.resize(n);
   b.home.resize(n);
   b.confidence.resize(n);
+  b.normals.resize(n);
   double largest = 0.0;
   for (size_t bone = 0; bone < field.boneCount(); ++bone)
     largest = std::max(largest, field.fields().bones[bone].info().radius);
@@ -98,6 +99,11 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
     const glm::dvec3 p(mesh.positions[w]);
     const GlobalSample own = b.bones[w].empty() ? GlobalSample{} : eval.evaluate(p, b.bones[w]);
     b.iso[w] = own.value;
+    const double g = glm::length(own.gradient), m = glm::length(mesh.normals[w]);
+    if (g > params.flatGradient / b.radius[w])
+      b.normals[w] = -own.gradient / g;
+    else
+      b.normals[w] = m > 0.0 ? glm::normalize(glm::dvec3(mesh.normals[w])) : glm::dvec3(0, 0, 1);
     // Home: the bone that moves the skin most (a field that merely wins at rest, such as a
     // shin's reaching down over the foot, says nothing about where the skin goes).
     b.home[w] = bone >= 0 && ownsBone(b, w, static_cast<uint16_t>(bone)) ? bone : own.bone;
@@ -107,7 +113,6 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
       if (!ownsBone(b, w, o)) obstacle = std::max(obstacle, eval.boneField(o, p).value);
     b.excess[w] = std::max(0.0, obstacle - own.value);
     // Confidence: the iso value near 1/2, the outward gradient along the mesh normal.
-    const double g = glm::length(own.gradient), m = glm::length(mesh.normals[w]);
     const double cosAngle =
         g > 0.0 && m > 0.0 ? glm::dot(-own.gradient / g, glm::dvec3(mesh.normals[w]) / m) : -1.0;
     b.confidence[w] =

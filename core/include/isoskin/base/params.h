@@ -115,7 +115,8 @@ struct CorrectionParams {
   /// through contact.
   double influenceWeight = 0.05;
   /// Contact with a bone outside the own ones starts once its field exceeds the own field by
-  /// this much (field units) more than it did at rest.
+  /// this much (field units) more than it did at rest; the vertex is then held where the excess
+  /// is just that, so a contact's onset moves nothing.
   double obstacleTolerance = 0.05;
   /// Confidence in the fields at a vertex (skin_binding.h): full while its rest iso value is
   /// within confidence_iso_full of 1/2, none beyond confidence_iso_zero (t_r is flat there and

@@ -48,6 +48,10 @@ struct SkinBinding {
   std::vector<int> home;
   std::vector<double> radius;     ///< per vertex: r of its dominant bone's field (model units)
   std::vector<float> confidence;  ///< per vertex, in [0, 1]
+  /// Per vertex: the rest tangent plane's unit normal, outward: the own fields' gradient where
+  /// it is not flat (correction.flat_gradient; the plane the relaxation uses when posed), the
+  /// mesh normal elsewhere.
+  std::vector<glm::dvec3> normals;
 
   size_t size() const { return iso.size(); }
 };
