@@ -33,14 +33,15 @@ void checkSizes(const Rig& rig, const CorrectionFrame& frame) {
 
 // The pairs grouped by the dominant bones of their two triangles, largest groups first, as
 // table rows: the bones, the count, the group's most corrected vertex and its stop reasons.
-std::string pairGroupsText(const Rig& rig, const QualityRest& rest, const CorrectionFrame& frame,
-                           const std::vector<TrianglePair>& pairs, const char* what, size_t top) {
+// `bones`: dominantNames(rig).
+std::string pairGroupsText(const std::vector<std::string>& bones, const QualityRest& rest,
+                           const CorrectionFrame& frame, const std::vector<TrianglePair>& pairs,
+                           const char* what, size_t top) {
   struct Group {
     size_t pairs = 0;
     std::array<size_t, kStopReasonCount> stops{};
     size_t worst = 0;  // most corrected vertex of the group's pairs
   };
-  const std::vector<std::string> bones = dominantNames(rig);
   std::map<std::pair<std::string, std::string>, Group> groups;
   for (const TrianglePair& p : pairs) {
     const glm::uvec3& a = rest.triangles[p.first];
@@ -173,20 +174,20 @@ std::string selfIntersectionText(const Rig& rig, const QualityRest& rest,
     corrected[v] = frame.base[v] + frame.corrections[v].displacement;
   const std::vector<TrianglePair> before = newIntersectingPairs(rest, frame.base);
   const std::vector<TrianglePair> after = newIntersectingPairs(rest, corrected);
-  std::vector<TrianglePair> added, removed, kept;
+  std::vector<TrianglePair> added, kept;
   std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
                       std::back_inserter(added));
-  std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
-                      std::back_inserter(removed));
   std::set_intersection(before.begin(), before.end(), after.begin(), after.end(),
                         std::back_inserter(kept));
   char line[256];
   std::snprintf(line, sizeof line,
                 "new self-intersecting pairs: base %zu, corrected %zu (the correction adds %zu, "
                 "removes %zu, leaves %zu)\n",
-                before.size(), after.size(), added.size(), removed.size(), kept.size());
-  return line + pairGroupsText(rig, rest, frame, added, "added", top) +
-         pairGroupsText(rig, rest, frame, kept, "left", top);
+                before.size(), after.size(), added.size(), before.size() - kept.size(),
+                kept.size());
+  const std::vector<std::string> bones = dominantNames(rig);
+  return line + pairGroupsText(bones, rest, frame, added, "added", top) +
+         pairGroupsText(bones, rest, frame, kept, "left", top);
 }
 
 void writeCorrectionsCsv(const std::string& path, const Rig& rig, const CorrectionFrame& frame) {
