@@ -47,6 +47,7 @@ add_library(isoskin_core
   implicit/field_composition.cpp
   implicit/global_field.cpp
   implicit/implicit_deformer.cpp
+  implicit/intersection_guard.cpp
   implicit/iso_tracker.cpp
   implicit/mean_value_weights.cpp
   implicit/skin_binding.cpp

@@ -103,6 +103,9 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "smoothing_rings", p.correction.smoothingRings, Range<int>{0, 20});
   v("correction", "displacement_smoothing", p.correction.displacementSmoothing, Range<int>{0, 100});
   v("correction", "volume_guard", p.correction.volumeGuard);
+  v("correction", "volume_bulge_rings", p.correction.volumeBulgeRings, Range<int>{0, 20});
+  v("correction", "intersection_guard", p.correction.intersectionGuard);
+  v("correction", "intersection_halvings", p.correction.intersectionHalvings, Range<int>{0, 30});
   v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
   v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
 }

@@ -94,6 +94,7 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   const std::vector<glm::dvec3> rest(mesh->positions.begin(), mesh->positions.end());
   rings_ = meanValueWeights(*mesh, rest, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
+  intersectionGuard_ = std::make_unique<IntersectionGuard>(*mesh);
   if (params_.correction.mode == CorrectionMode::Tracking)
     tracker_ = std::make_unique<IsoTracker>(rig_, *this);
 }
@@ -108,18 +109,14 @@ std::vector<double> ImplicitDeformer::restIso() const {
 }
 
 void ImplicitDeformer::deform(const Pose& pose, std::vector<glm::vec3>& out) {
-  if (tracker_)
-    tracker_->deform(pose, out);
-  else
-    deformSkinning(skinningMatrices(rig_, pose), out);
+  if (tracker_) return tracker_->deform(pose, out);
+  deformSkinning(skinningMatrices(rig_, pose), out);
 }
 
 void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
                                    std::vector<glm::vec3>& out) {
-  if (tracker_)
-    tracker_->deformFrame(frame, poseAt, out);
-  else
-    deform(poseAt(frame), out);
+  if (tracker_) return tracker_->deformFrame(frame, poseAt, out);
+  deform(poseAt(frame), out);
 }
 
 void ImplicitDeformer::march(std::vector<State>& state, int round,
@@ -455,8 +452,18 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   const std::vector<glm::dvec3> marched = positions_;
   smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
                       positions_);
-  if (c.volumeGuard && c.mode == CorrectionMode::Stateless)
+  std::vector<bool> guarded(n);
+  if (c.volumeGuard && c.mode == CorrectionMode::Stateless) {
     volumeGuard_->apply(base, held, positions_);
+    const std::vector<glm::dvec3> unbulged = positions_;
+    volumeGuard_->bulge(base, held, c.volumeBulgeRings, positions_);
+    // A bulge that crosses skin goes first, before the correction under it (spread: all of it).
+    if (c.intersectionGuard)
+      intersectionGuard_->apply(unbulged, held, 0, true, positions_, guarded);
+  }
+  if (c.intersectionGuard)
+    intersectionGuard_->apply(base, held, c.intersectionHalvings,
+                              c.mode == CorrectionMode::Stateless, positions_, guarded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 
@@ -485,6 +492,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.residual = static_cast<float>(std::abs(s.f - binding_.iso[w]));
     r.confidence = binding_.confidence[w];
     r.contactBone = contacts_[w];
+    r.guarded = guarded[w];
   }
 }
 

@@ -1,5 +1,6 @@
 #include "isoskin/implicit/volume_guard.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,9 +15,13 @@ double volumeOf(const std::vector<glm::uvec3>& triangles, const std::vector<glm:
   return six / 6.0;
 }
 
+bool anyPositive(const std::vector<double>& values) {
+  return std::any_of(values.begin(), values.end(), [](double x) { return x > 0.0; });
+}
+
 }  // namespace
 
-VolumeGuard::VolumeGuard(const RestMesh& mesh) {
+VolumeGuard::VolumeGuard(const RestMesh& mesh) : neighbours_(mesh.neighbours) {
   std::vector<int> closedIndex(mesh.componentClosed.size(), -1);
   for (size_t c = 0; c < mesh.componentClosed.size(); ++c)
     if (mesh.componentClosed[c]) {
@@ -36,21 +41,9 @@ VolumeGuard::VolumeGuard(const RestMesh& mesh) {
     restVolume_.push_back(volumeOf(tris, rest));
 }
 
-void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
-                        std::vector<glm::dvec3>& positions) const {
-  const size_t n = positions.size();
-  if (base.size() != n || held.size() != n || n != component_.size())
-    throw std::invalid_argument("VolumeGuard::apply: one base position and flag per welded vertex");
-  std::vector<double> deficit(triangles_.size(), 0.0);
-  bool any = false;
-  for (size_t k = 0; k < triangles_.size(); ++k) {
-    deficit[k] = restVolume_[k] - volumeOf(triangles_[k], positions);
-    any = any || deficit[k] > 0.0;
-  }
-  if (!any) return;
-
-  // Area-weighted normals of the base skin (smooth where the correction may have creased it).
-  std::vector<glm::dvec3> areaNormal(n, glm::dvec3(0.0));
+std::vector<glm::dvec3> VolumeGuard::areaNormals(const std::vector<glm::dvec3>& base,
+                                                 const std::vector<double>& deficit) const {
+  std::vector<glm::dvec3> areaNormal(base.size(), glm::dvec3(0.0));
   for (size_t k = 0; k < triangles_.size(); ++k) {
     if (deficit[k] <= 0.0) continue;
     for (const glm::uvec3& c : triangles_[k]) {
@@ -60,8 +53,61 @@ void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<b
       areaNormal[c.z] += a;
     }
   }
-  std::vector<glm::dvec3> inward(n, glm::dvec3(0.0));  // r_v, zero where nothing is undone
-  for (size_t v = 0; v < n; ++v) {
+  return areaNormal;
+}
+
+void VolumeGuard::moveTowards(size_t k, double target, const std::vector<glm::dvec3>& move,
+                              std::vector<glm::dvec3>& positions) const {
+  const std::vector<glm::uvec3>& tris = triangles_[k];
+  const std::vector<glm::dvec3> start = positions;
+  // V(t) is a cubic, increasing near t = 0 for moves along the normals.
+  auto volumeAt = [&](double t) {
+    for (const glm::uvec3& c : tris)
+      for (uint32_t v : {c.x, c.y, c.z})
+        positions[v] = start[v] + t * move[v];
+    return volumeOf(tris, positions);
+  };
+  double lo = 0.0, vlo = volumeOf(tris, start), hi = 1.0, vhi = volumeAt(1.0);
+  if (vlo >= target || vhi <= target) return;  // nothing to do, or all of it (at t = 1)
+  double t = 0.0;
+  for (int step = 0; step < 20; ++step) {  // regula falsi
+    t = lo + (target - vlo) * (hi - lo) / (vhi - vlo);
+    const double vt = volumeAt(t);
+    if (std::abs(vt - target) <= 1e-9 * std::abs(target)) break;
+    if (vt < target) {
+      lo = t;
+      vlo = vt;
+    } else {
+      hi = t;
+      vhi = vt;
+    }
+  }
+  volumeAt(t);
+}
+
+std::vector<double> VolumeGuard::deficits(const std::vector<glm::dvec3>& base,
+                                          const std::vector<bool>& held,
+                                          const std::vector<glm::dvec3>& positions,
+                                          bool againstBase) const {
+  const size_t n = positions.size();
+  if (base.size() != n || held.size() != n || n != component_.size())
+    throw std::invalid_argument("VolumeGuard: one base position and flag per welded vertex");
+  std::vector<double> deficit(triangles_.size());
+  for (size_t k = 0; k < triangles_.size(); ++k) {
+    double target = restVolume_[k];
+    if (againstBase) target = std::min(target, volumeOf(triangles_[k], base));
+    deficit[k] = target - volumeOf(triangles_[k], positions);
+  }
+  return deficit;
+}
+
+void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                        std::vector<glm::dvec3>& positions) const {
+  const std::vector<double> deficit = deficits(base, held, positions, false);
+  if (!anyPositive(deficit)) return;
+  const std::vector<glm::dvec3> areaNormal = areaNormals(base, deficit);
+  std::vector<glm::dvec3> inward(positions.size(), glm::dvec3(0.0));  // r_v
+  for (size_t v = 0; v < positions.size(); ++v) {
     const int k = component_[v];
     if (k < 0 || deficit[k] <= 0.0 || held[v]) continue;
     const double len = glm::length(areaNormal[v]);
@@ -70,38 +116,58 @@ void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<b
     const double along = glm::dot(positions[v] - base[v], u);
     if (along < 0.0) inward[v] = -along * u;
   }
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    if (deficit[k] > 0.0) moveTowards(k, restVolume_[k], inward, positions);
+}
 
-  const std::vector<glm::dvec3> start = positions;
-  for (size_t k = 0; k < triangles_.size(); ++k) {
-    if (deficit[k] <= 0.0) continue;
-    const std::vector<glm::uvec3>& tris = triangles_[k];
-    // Volume as a function of t; V(t) is a cubic, increasing near t = 0 for r along the normals.
-    auto volumeAt = [&](double t) {
-      std::vector<glm::dvec3>& p = positions;
-      for (const glm::uvec3& c : tris)
-        for (uint32_t v : {c.x, c.y, c.z})
-          p[v] = start[v] + t * inward[v];
-      return volumeOf(tris, p);
-    };
-    const double target = restVolume_[k];
-    if (volumeAt(1.0) <= target) continue;  // all of it undone (positions are at t = 1)
-    // Secant steps between t = 0 (below the target) and t = 1 (above it).
-    double lo = 0.0, vlo = target - deficit[k], hi = 1.0, vhi = volumeAt(1.0);
-    double t = 0.0;
-    for (int step = 0; step < 20; ++step) {
-      t = lo + (target - vlo) * (hi - lo) / (vhi - vlo);
-      const double vt = volumeAt(t);
-      if (std::abs(vt - target) <= 1e-9 * std::abs(target)) break;
-      if (vt < target) {
-        lo = t;
-        vlo = vt;
-      } else {
-        hi = t;
-        vhi = vt;
+void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                        int rings, std::vector<glm::dvec3>& positions) const {
+  const std::vector<double> deficit = deficits(base, held, positions, true);
+  if (rings <= 0 || !anyPositive(deficit)) return;
+  const size_t n = positions.size();
+  if (neighbours_.vertexCount() != n)
+    throw std::invalid_argument("VolumeGuard::bulge: the mesh has no one-rings to bulge over");
+  const std::vector<glm::dvec3> areaNormal = areaNormals(base, deficit);
+  // g: 1 on the contact vertices, spread `rings` Jacobi rounds of one-ring means over the rest,
+  // so it falls smoothly to 0 `rings` rings out.
+  std::vector<double> g(n, 0.0), next(n);
+  for (size_t v = 0; v < n; ++v)
+    if (held[v] && component_[v] >= 0 && deficit[component_[v]] > 0.0) g[v] = 1.0;
+  for (int r = 0; r < rings; ++r) {
+    for (size_t v = 0; v < n; ++v) {
+      const uint32_t count = neighbours_.size(v);
+      if (held[v] || count == 0) {
+        next[v] = g[v];
+        continue;
       }
+      double sum = 0.0;
+      for (uint32_t k = neighbours_.offsets[v]; k < neighbours_.offsets[v + 1]; ++k)
+        sum += g[neighbours_.ids[k]];
+      next[v] = sum / count;
     }
-    volumeAt(t);
+    g.swap(next);
   }
+  std::vector<glm::dvec3> out(n, glm::dvec3(0.0));  // g_v n_v, then b_v
+  std::vector<double> contactLoss(triangles_.size(), 0.0), gain(triangles_.size(), 0.0);
+  for (size_t v = 0; v < n; ++v) {
+    const int k = component_[v];
+    if (k < 0 || deficit[k] <= 0.0) continue;
+    if (held[v]) {
+      contactLoss[k] -= glm::dot(positions[v] - base[v], areaNormal[v]) / 6.0;
+      continue;
+    }
+    const double len = glm::length(areaNormal[v]);
+    if (len == 0.0 || g[v] == 0.0) continue;
+    out[v] = g[v] * areaNormal[v] / len;
+    gain[k] += g[v] * len / 6.0;
+  }
+  for (size_t v = 0; v < n; ++v) {
+    const int k = component_[v];
+    if (k >= 0 && contactLoss[k] > 0.0 && gain[k] > 0.0) out[v] *= 2.0 * contactLoss[k] / gain[k];
+  }
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    if (deficit[k] > 0.0 && contactLoss[k] > 0.0 && gain[k] > 0.0)
+      moveTowards(k, volumeOf(triangles_[k], positions) + deficit[k], out, positions);
 }
 
 }  // namespace isoskin

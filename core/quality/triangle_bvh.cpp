@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -165,18 +166,14 @@ bool trianglesIntersect(const glm::vec3& a0, const glm::vec3& a1, const glm::vec
 }
 
 TriangleBvh::TriangleBvh(const std::vector<glm::vec3>& positions,
-                         const std::vector<glm::uvec3>& triangles) {
-  const size_t n = triangles.size();
-  boxes_.resize(n);
+                         const std::vector<glm::uvec3>& triangles)
+    : TriangleBvh(triangleBoxes(positions, triangles)) {}
+
+TriangleBvh::TriangleBvh(std::vector<Box3> boxes) : boxes_(std::move(boxes)) {
+  const size_t n = boxes_.size();
   std::vector<glm::vec3> centroids(n);
-  for (size_t t = 0; t < n; ++t) {
-    const glm::uvec3& tri = triangles[t];
-    Box3 b;
-    for (int k = 0; k < 3; ++k)
-      b.grow(positions[tri[k]]);
-    boxes_[t] = b;
-    centroids[t] = 0.5f * (b.lo + b.hi);
-  }
+  for (size_t t = 0; t < n; ++t)
+    centroids[t] = 0.5f * (boxes_[t].lo + boxes_[t].hi);
   order_.resize(n);
   for (size_t t = 0; t < n; ++t)
     order_[t] = static_cast<uint32_t>(t);
@@ -184,6 +181,15 @@ TriangleBvh::TriangleBvh(const std::vector<glm::vec3>& positions,
   nodes_.reserve(2 * (n / kLeafSize + 1));
   nodes_.emplace_back();
   build(centroids);
+}
+
+std::vector<Box3> triangleBoxes(const std::vector<glm::vec3>& positions,
+                                const std::vector<glm::uvec3>& triangles) {
+  std::vector<Box3> boxes(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      boxes[t].grow(positions[triangles[t][k]]);
+  return boxes;
 }
 
 void TriangleBvh::build(const std::vector<glm::vec3>& centroids) {
@@ -248,7 +254,18 @@ void TriangleBvh::overlapping(const Box3& box, std::vector<uint32_t>& out) const
 std::vector<TrianglePair> intersectingTrianglePairs(const std::vector<glm::vec3>& positions,
                                                     const std::vector<glm::uvec3>& triangles,
                                                     const std::vector<glm::uvec3>& topology) {
-  const TriangleBvh bvh(positions, triangles);
+  return intersectingTrianglePairs(TriangleBvh(positions, triangles), positions, triangles,
+                                   topology, std::vector<bool>(triangles.size(), true));
+}
+
+std::vector<TrianglePair> intersectingTrianglePairs(const TriangleBvh& bvh,
+                                                    const std::vector<glm::vec3>& positions,
+                                                    const std::vector<glm::uvec3>& triangles,
+                                                    const std::vector<glm::uvec3>& topology,
+                                                    const std::vector<bool>& tested) {
+  if (tested.size() != triangles.size() || topology.size() != triangles.size() ||
+      bvh.triangleCount() != triangles.size())
+    throw std::invalid_argument("intersectingTrianglePairs: one row per triangle");
   tbb::enumerable_thread_specific<std::vector<TrianglePair>> found;
   tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 256),
@@ -256,13 +273,15 @@ std::vector<TrianglePair> intersectingTrianglePairs(const std::vector<glm::vec3>
                       std::vector<TrianglePair>& local = found.local();
                       std::vector<uint32_t>& candidates = scratch.local();
                       for (size_t i = range.begin(); i != range.end(); ++i) {
+                        if (!tested[i]) continue;
                         const uint32_t ti = static_cast<uint32_t>(i);
                         candidates.clear();
                         bvh.overlapping(bvh.triangleBox(ti), candidates);
                         const glm::uvec3& ta = topology[i];
                         const glm::uvec3& ga = triangles[i];
                         for (uint32_t tj : candidates) {
-                          if (tj <= ti) continue;
+                          // A pair of tested triangles is found from its first one.
+                          if (tj == ti || (tested[tj] && tj < ti)) continue;
                           const glm::uvec3& tb = topology[tj];
                           bool shared = false;
                           for (int p = 0; p < 3 && !shared; ++p)
@@ -271,7 +290,7 @@ std::vector<TrianglePair> intersectingTrianglePairs(const std::vector<glm::vec3>
                           const glm::uvec3& gb = triangles[tj];
                           if (trianglesIntersect(positions[ga.x], positions[ga.y], positions[ga.z],
                                                  positions[gb.x], positions[gb.y], positions[gb.z]))
-                            local.emplace_back(ti, tj);
+                            local.emplace_back(std::min(ti, tj), std::max(ti, tj));
                         }
                       }
                     });

@@ -26,6 +26,7 @@ CorrectionFrame syntheticFrame(const Rig& rig) {
     c.stop = static_cast<StopReason>(v % kStopReasonCount);
     c.residual = 1e-4f * float(v);
     c.confidence = v % 2 == 0 ? 1.0f : 0.5f;
+    c.guarded = v % 5 == 0;
     f.corrections.push_back(c);
     f.base.push_back(rig.restPositions[v]);
     f.restIso.push_back(0.5);
@@ -53,9 +54,11 @@ TEST(CorrectionReport, SummaryCountsAndStatistics) {
   EXPECT_EQ(total, n);
   EXPECT_NEAR(s.meanConfidence, 0.75, 1e-9);
   EXPECT_EQ(s.partlyTrusted, n / 2);
+  EXPECT_EQ(s.guarded, 519u);
   const std::string text = correctionSummaryText(rig, f, s, 3);
   EXPECT_NE(text.find("contact 433"), std::string::npos) << text;
   EXPECT_NE(text.find("below 1 at 1297 vertices"), std::string::npos) << text;
+  EXPECT_NE(text.find("skin crossed skin: 519 vertices"), std::string::npos) << text;
   EXPECT_NE(text.find("2593 "), std::string::npos) << text;  // the most corrected vertex first
 }
 
@@ -78,11 +81,12 @@ TEST(CorrectionReport, CsvAndJsonHoldOneRowPerVertex) {
   EXPECT_EQ(rows, rig.vertexCount());
   EXPECT_EQ(header.rfind("vertex,welded,bone,rest_iso,", 0), 0u);
   // Vertex 2593 is the wrist-end centre (elbow's), moved 2.593 along x, stop 2593 % 6 = 1,
-  // confidence 0.5 (odd).
+  // confidence 0.5 (odd), not guarded (2593 % 5 != 0).
   EXPECT_EQ(last.rfind("2593,", 0), 0u) << last;
   EXPECT_NE(last.find(",elbow,"), std::string::npos) << last;
   EXPECT_NE(last.find(",contact,"), std::string::npos) << last;
-  EXPECT_EQ(last.substr(last.rfind(',')), ",0.5") << last;
+  EXPECT_NE(last.find(",0.5,0"), std::string::npos) << last;
+  EXPECT_EQ(header.substr(header.rfind(',')), ",guarded");
 
   const nlohmann::json j = correctionsJson(rig, f, s, {{"model", "arm"}});
   EXPECT_EQ(j["model"], "arm");
@@ -90,6 +94,8 @@ TEST(CorrectionReport, CsvAndJsonHoldOneRowPerVertex) {
   EXPECT_EQ(j["stops"]["flat_gradient"], 432u);
   EXPECT_EQ(j["stops"]["low_confidence"], 432u);
   EXPECT_EQ(j["vertices"][11]["confidence"], 0.5);
+  EXPECT_EQ(j["vertices"][10]["guarded"], true);
+  EXPECT_EQ(j["summary"]["guarded"], 519u);  // 0, 5, .., 2590
   EXPECT_NEAR(j["vertices"][10]["final"][0].get<double>(), rig.restPositions[10].x + 0.01, 1e-6);
 }
 

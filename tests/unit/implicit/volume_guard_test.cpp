@@ -15,6 +15,15 @@ RestMesh octahedronAndTriangle() {
                  {1, 2, 5}, {3, 1, 5}, {0, 3, 5}, {6, 7, 8}};
   m.triangleComponent = {0, 0, 0, 0, 0, 0, 0, 0, 1};
   m.componentClosed = {true, false};
+  // One-rings: every other octahedron vertex but the opposite one; the triangle's corners.
+  for (uint32_t v = 0; v < 9; ++v) {
+    for (uint32_t u = 0; u < 9; ++u) {
+      const bool octahedron = v < 6 && u < 6 && u != v && u / 2 != v / 2;
+      const bool triangle = v >= 6 && u >= 6 && u != v;
+      if (octahedron || triangle) m.neighbours.ids.push_back(u);
+    }
+    m.neighbours.offsets.push_back(static_cast<uint32_t>(m.neighbours.ids.size()));
+  }
   return m;
 }
 
@@ -66,6 +75,29 @@ TEST(VolumeGuard, UndoesAtMostTheInwardPartAndHoldsContacts) {
   EXPECT_LT(octahedronVolume(p), 4.0 / 3.0);
 }
 
+TEST(VolumeGuard, SkinPressedFlatAtAContactComesOutAroundIt) {
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> base = scaled(m, 1.0);
+  std::vector<glm::dvec3> p = base;
+  p[4] = glm::dvec3(0, 0, 0.7);  // a contact pressed the top in
+  std::vector<bool> held(9, false);
+  held[4] = true;
+  guard.bulge(base, held, 1, p);
+  EXPECT_NEAR(octahedronVolume(p), 4.0 / 3.0, 1e-9);  // the base's volume, here the rest's
+  EXPECT_EQ(p[4], glm::dvec3(0, 0, 0.7));             // the contact stays
+  EXPECT_EQ(p[5], base[5]);                           // two rings away: untouched
+  for (size_t v = 0; v < 4; ++v) {  // the first ring comes out along its normal, all alike
+    EXPECT_GT(glm::length(p[v]), 1.0) << v;
+    EXPECT_NEAR(glm::length(glm::cross(p[v], base[v])), 0.0, 1e-12) << v;
+    EXPECT_NEAR(glm::length(p[v]), glm::length(p[0]), 1e-12) << v;
+  }
+  std::vector<glm::dvec3> flat = base;
+  flat[4] = glm::dvec3(0, 0, 0.7);
+  guard.bulge(base, held, 0, flat);  // no rings: the contact's loss stays
+  EXPECT_NEAR(octahedronVolume(flat), 4.0 / 3.0 - 0.3 * 4.0 / 6.0, 1e-9);
+}
+
 TEST(VolumeGuard, LeavesAPieceAtOrAboveItsRestVolumeAlone) {
   const RestMesh m = octahedronAndTriangle();
   const VolumeGuard guard(m);
@@ -74,6 +106,19 @@ TEST(VolumeGuard, LeavesAPieceAtOrAboveItsRestVolumeAlone) {
   const std::vector<glm::dvec3> before = p;
   guard.apply(base, std::vector<bool>(9, false), p);
   EXPECT_EQ(p, before);
+}
+
+TEST(VolumeGuard, LeavesAMeshWithoutClosedPiecesAlone) {
+  RestMesh m = octahedronAndTriangle();
+  m.componentClosed = {false, false};
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> base = scaled(m, 1.0);
+  std::vector<glm::dvec3> p = scaled(m, 0.5);
+  std::vector<bool> held(9, false);
+  held[4] = true;
+  guard.apply(base, held, p);
+  guard.bulge(base, held, 2, p);
+  EXPECT_EQ(p, scaled(m, 0.5));
 }
 
 TEST(VolumeGuard, RefusesArraysOfAnotherSize) {

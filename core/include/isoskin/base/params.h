@@ -153,6 +153,16 @@ struct CorrectionParams {
   /// by undoing part of the inward corrections off contact (implicit/volume_guard.h). Stateless
   /// mode only: a tracked frame starts from the last one, not from the base skinning.
   bool volumeGuard = true;
+  /// How far around the contacts the volume guard gives back, outward, what the contacts pressed
+  /// flat, up to the base skin's volume: rounds of one-ring averaging that spread the bulge's
+  /// weight from the contact vertices, so it reaches this many rings and falls smoothly (0:
+  /// never). At 3 the bulge left ridges along the arm's crease at 120 degrees; at 16 none.
+  int volumeBulgeRings = 16;
+  /// Take back the correction of the vertices of triangles it made cross (pairs that do not
+  /// cross in the base skinning): halved up to intersection_halvings times each, then undone
+  /// (implicit/intersection_guard.h). Both modes.
+  bool intersectionGuard = true;
+  int intersectionHalvings = 3;
 };
 
 /// Iso-surface tracking (correction.mode = tracking; implicit/iso_tracker.h).

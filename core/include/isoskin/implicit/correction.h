@@ -52,6 +52,9 @@ struct Correction {
   /// With stop == Contact: the other bone of the contact (BakedFields::bones index), the one
   /// whose surface the vertex stays outside of; -1 otherwise.
   int16_t contactBone = -1;
+  /// The intersection guard (intersection_guard.h) took back part or all of the correction
+  /// here: with it, the skin crossed skin that the base skinning kept apart.
+  bool guarded = false;
 };
 
 }  // namespace isoskin

@@ -37,6 +37,7 @@ struct CorrectionSummary {
   std::array<size_t, kStopReasonCount> stops{};  ///< vertices per StopReason
   double meanConfidence = 0.0;                   ///< mean Correction::confidence
   size_t partlyTrusted = 0;                      ///< vertices with confidence below 1
+  size_t guarded = 0;                            ///< vertices with Correction::guarded
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.

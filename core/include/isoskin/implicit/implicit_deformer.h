@@ -5,7 +5,8 @@
 // it and their neighbours; the composition of global_field.h over them), stopping at contacts
 // with those and with every other bone's field, with tangential relaxation between the rounds
 // of the march, a smoothing of the contact regions, and at the end the displacement from the
-// base scaled by the vertex's confidence and smoothed (displacement_smoothing.h).
+// base scaled by the vertex's confidence and smoothed (displacement_smoothing.h), the volume
+// kept (volume_guard.h) and skin kept from crossing skin (intersection_guard.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
@@ -36,8 +37,13 @@
 //    halved each ring for smoothing_rings rings, and the vertices around them march back;
 //  - at the end, the displacement from the base times the confidence, smoothed over
 //    displacement_smoothing rounds with contact and untouched vertices held;
-//  - and a closed piece left below its rest volume gets back what the inward corrections off
-//    contact took (volume_guard.h).
+//  - a closed piece left below its rest volume gets back what the inward corrections off
+//    contact took, and what the contacts pressed flat bulges out around them up to the base
+//    skin's volume (volume_guard.h; stateless mode);
+//  - last, where the correction made skin cross skin that the base skinning kept apart, it is
+//    taken back on those vertices, halved and then undone (intersection_guard.h): a bulge
+//    first, then the correction. Stateless, nothing crosses that the base does not cross; in
+//    tracking mode (whose start is the last frame, not a skinning) the guard adds no crossing.
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
 // deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
@@ -66,6 +72,7 @@
 #include "isoskin/fields/bone_field.h"
 #include "isoskin/implicit/correction.h"
 #include "isoskin/implicit/global_field.h"
+#include "isoskin/implicit/intersection_guard.h"
 #include "isoskin/implicit/mean_value_weights.h"
 #include "isoskin/implicit/skin_binding.h"
 #include "isoskin/implicit/volume_guard.h"
@@ -139,6 +146,7 @@ class ImplicitDeformer : public Deformer {
   VertexRows neighbours_;                        // welded one-rings (RestMesh::neighbours)
   OneRingWeights rings_;                         // welded one-rings, mean-value weights at rest
   std::unique_ptr<VolumeGuard> volumeGuard_;     // rest volumes of the closed pieces
+  std::unique_ptr<IntersectionGuard> intersectionGuard_;  // the welded triangles
   std::vector<glm::vec3> base_;                  // per file vertex, last frame
   std::vector<Correction> corrections_;          // per file vertex, last frame
   std::vector<glm::dvec3> positions_, scratch_;  // per welded vertex

@@ -17,24 +17,50 @@ namespace isoskin {
 class VolumeGuard {
  public:
   /// Rest volumes of the closed components of `mesh` (RestMesh::componentClosed); open ones
-  /// have no volume and are never changed.
+  /// have no volume and are never changed. Keeps the welded one-rings.
   explicit VolumeGuard(const RestMesh& mesh);
 
   /// One entry per welded vertex in every array; posed, model frame. For each closed component
   /// whose volume at `positions` is below its rest volume V0: with d = positions - base, n the
-  /// unit normal of the base skin and r = max(0, -d.n) n (the inward part of the correction), every
-  /// vertex that is not `held` (contact vertices stay on their side of the contact surface)
-  /// moves by t r, with the one t in [0, 1] for all of the component that brings its volume back
-  /// to V0, or as close as t = 1 (every inward part undone) allows; t by regula falsi on the exact
-  /// volume. A component at or above V0 is left as it is, and nothing moves further out than
-  /// its base position along the normal: the guard only takes back what the correction did.
+  /// unit normal of the base skin and r = max(0, -d.n) n (the inward part of the correction),
+  /// every vertex that is not `held` (contact vertices stay on their side of the contact
+  /// surface) moves by t r, with the one t in [0, 1] for all of the component that brings its
+  /// volume back to V0, or as close as t = 1 (every inward part undone) allows; t by regula
+  /// falsi on the exact volume. A component at or above V0 is left as it is, and nothing moves
+  /// further out than its base position along the normal: the guard only takes back what the
+  /// correction did.
   void apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+             std::vector<glm::dvec3>& positions) const;
+
+  /// Skin pressed flat at a contact comes out around it, as tissue does: for
+  /// each closed component below the lesser of V0 and the base skin's volume (the correction
+  /// takes no volume the base skinning keeps) whose contact vertices (`held`) went inward
+  /// (the first order sum of d.N / 6 over them, N twice the area-weighted normal), the free
+  /// skin around the contacts moves out along n by s g b: g is 1 on the contact vertices
+  /// spread by `rings` Jacobi rounds of one-ring means over the free skin (so it falls smoothly
+  /// to 0 `rings` rings out), b is sized so that s = 1 gives back twice the
+  /// contacts' first order loss, and s in [0, 1] meets the target (or is 1). Same arrays as
+  /// apply(); rings <= 0: nothing.
+  void bulge(const std::vector<glm::dvec3>& base, const std::vector<bool>& held, int rings,
              std::vector<glm::dvec3>& positions) const;
 
  private:
   std::vector<int> component_;                      // per welded vertex: closed component or -1
   std::vector<std::vector<glm::uvec3>> triangles_;  // per closed component: welded triangles
   std::vector<double> restVolume_;                  // per closed component
+  // Per closed component: its target (V0, or the lesser of V0 and the base's volume) minus
+  // its volume at `positions`. Checks the sizes.
+  std::vector<double> deficits(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                               const std::vector<glm::dvec3>& positions, bool againstBase) const;
+  // Per welded vertex, twice the area-weighted normal of the base skin, over the components
+  // with a positive deficit (smooth where the correction may have creased the skin).
+  std::vector<glm::dvec3> areaNormals(const std::vector<glm::dvec3>& base,
+                                      const std::vector<double>& deficit) const;
+  // Moves component k's vertices by t move, t in [0, 1] where its volume meets `target`
+  // (t = 1 when it cannot; unchanged when already there).
+  void moveTowards(size_t k, double target, const std::vector<glm::dvec3>& move,
+                   std::vector<glm::dvec3>& positions) const;
+  VertexRows neighbours_;  // welded one-rings
 };
 
 }  // namespace isoskin

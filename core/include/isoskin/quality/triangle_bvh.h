@@ -39,6 +39,8 @@ class TriangleBvh {
   /// `positions`: vertex positions (any frame; the tree works in the same one).
   /// `triangles`: indices into `positions`, one row per triangle.
   TriangleBvh(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles);
+  /// From one box per triangle (triangleBoxes, or boxes that hold a triangle over a motion).
+  explicit TriangleBvh(std::vector<Box3> boxes);
 
   size_t triangleCount() const { return boxes_.size(); }
   /// The box of triangle `t` (input order).
@@ -63,6 +65,10 @@ class TriangleBvh {
   std::vector<Node> nodes_;      // nodes_[0] is the root
 };
 
+/// The box of each triangle (one per row of `triangles`, indices into `positions`).
+std::vector<Box3> triangleBoxes(const std::vector<glm::vec3>& positions,
+                                const std::vector<glm::uvec3>& triangles);
+
 /// Whether the closed triangles (a0, a1, a2) and (b0, b1, b2) share at least one point.
 /// Touching (a vertex on the other triangle, edges that cross, a shared vertex) counts as
 /// intersecting; coplanar triangles are tested in the plane. Decisions come from the signs of
@@ -83,5 +89,15 @@ using TrianglePair = std::pair<uint32_t, uint32_t>;
 std::vector<TrianglePair> intersectingTrianglePairs(const std::vector<glm::vec3>& positions,
                                                     const std::vector<glm::uvec3>& triangles,
                                                     const std::vector<glm::uvec3>& topology);
+
+/// The same, restricted to the pairs with at least one triangle t for which `tested[t]` is true
+/// (one entry per triangle): what a change of the tested triangles alone can have made. `bvh`
+/// holds the triangles' boxes at `positions`, or boxes that contain them: a tree built once
+/// serves every state of a motion inside its boxes.
+std::vector<TrianglePair> intersectingTrianglePairs(const TriangleBvh& bvh,
+                                                    const std::vector<glm::vec3>& positions,
+                                                    const std::vector<glm::uvec3>& triangles,
+                                                    const std::vector<glm::uvec3>& topology,
+                                                    const std::vector<bool>& tested);
 
 }  // namespace isoskin

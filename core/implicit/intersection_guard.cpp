@@ -1,0 +1,106 @@
+#include "isoskin/implicit/intersection_guard.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "isoskin/quality/triangle_bvh.h"
+
+namespace isoskin {
+
+IntersectionGuard::IntersectionGuard(const RestMesh& mesh) : triangles_(mesh.triangles) {}
+
+int IntersectionGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                             int halvings, bool spread, std::vector<glm::dvec3>& positions,
+                             std::vector<bool>& guarded) const {
+  const size_t n = positions.size();
+  if (base.size() != n || held.size() != n || guarded.size() != n)
+    throw std::invalid_argument("IntersectionGuard::apply: one entry per vertex in every array");
+  const std::vector<glm::dvec3> input = positions;
+  std::vector<glm::vec3> now(n), was(n);
+  std::vector<bool> moved(n);
+  for (size_t w = 0; w < n; ++w) {
+    now[w] = glm::vec3(positions[w]);
+    was[w] = glm::vec3(base[w]);
+    moved[w] = now[w] != was[w];
+  }
+  // Every state of the guard lies between `base` and `positions`: one tree for all rounds.
+  std::vector<Box3> boxes = triangleBoxes(now, triangles_);
+  for (size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      boxes[t].grow(was[triangles_[t][k]]);
+  const TriangleBvh bvh(std::move(boxes));
+  std::vector<bool> tested(triangles_.size());
+  auto pairsOfMoved = [&]() {
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const glm::uvec3& tri = triangles_[t];
+      tested[t] = moved[tri.x] || moved[tri.y] || moved[tri.z];
+    }
+    return intersectingTrianglePairs(bvh, now, triangles_, triangles_, tested);
+  };
+
+  auto crossesAtBase = [&](const TrianglePair& p) {
+    const glm::uvec3& a = triangles_[p.first];
+    const glm::uvec3& b = triangles_[p.second];
+    return trianglesIntersect(was[a.x], was[a.y], was[a.z], was[b.x], was[b.y], was[b.z]);
+  };
+  std::vector<TrianglePair> pairs = pairsOfMoved();
+  std::vector<bool> frozen(n);  // taken back once into a new crossing: stays where it was
+  std::vector<uint32_t> marked;
+  std::vector<glm::dvec3> previous(n);
+  int round = 0;
+  for (;; ++round) {
+    std::fill(moved.begin(), moved.end(), false);
+    for (const TrianglePair& p : pairs) {
+      if (crossesAtBase(p)) continue;
+      const glm::uvec3& a = triangles_[p.first];
+      const glm::uvec3& b = triangles_[p.second];
+      const uint32_t corners[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
+      auto movable = [&](uint32_t w) { return !frozen[w] && positions[w] != base[w]; };
+      bool free = false;
+      for (uint32_t w : corners)
+        free = free || (!held[w] && movable(w));
+      for (uint32_t w : corners)
+        if ((!free || !held[w]) && movable(w)) moved[w] = true;
+    }
+    marked.clear();
+    for (size_t w = 0; w < n; ++w)
+      if (moved[w]) marked.push_back(static_cast<uint32_t>(w));
+    if (marked.empty()) break;
+
+    // The crossings among the triangles the round moves, before it.
+    const std::vector<TrianglePair> crossing = pairsOfMoved();
+    // Halve first, so a crossing by a hair costs a hair of the correction; undo in the end.
+    const double keep = round < halvings ? 0.5 : 0.0;
+    for (uint32_t w : marked) {
+      previous[w] = positions[w];
+      positions[w] = base[w] + keep * (positions[w] - base[w]);
+      now[w] = glm::vec3(positions[w]);
+    }
+    // Unless spreading, a vertex that the move takes into a crossing that neither the round
+    // found nor the base has goes back and stays: taking skin back must not cross it with skin
+    // still corrected.
+    for (;;) {
+      pairs = intersectingTrianglePairs(bvh, now, triangles_, triangles_, tested);
+      if (spread) break;  // the next round takes back what the new crossings hold
+      bool restored = false;
+      for (const TrianglePair& p : pairs) {
+        if (std::binary_search(crossing.begin(), crossing.end(), p) || crossesAtBase(p)) continue;
+        for (const glm::uvec3& t : {triangles_[p.first], triangles_[p.second]})
+          for (int k = 0; k < 3; ++k) {
+            const uint32_t w = t[k];
+            if (!moved[w] || frozen[w]) continue;
+            positions[w] = previous[w];
+            now[w] = glm::vec3(positions[w]);
+            frozen[w] = true;
+            restored = true;
+          }
+      }
+      if (!restored) break;
+    }
+  }
+  for (size_t w = 0; w < n; ++w)
+    if (positions[w] != input[w]) guarded[w] = true;
+  return round;
+}
+
+}  // namespace isoskin
