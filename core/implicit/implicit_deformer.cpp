@@ -453,17 +453,16 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
                       positions_);
   std::vector<bool> guarded(n);
+  std::vector<glm::dvec3> unbulged;  // the bulge is what skin crossing skin gives back first
   if (c.volumeGuard && c.mode == CorrectionMode::Stateless) {
     volumeGuard_->apply(base, held, positions_);
-    const std::vector<glm::dvec3> unbulged = positions_;
+    unbulged = positions_;
     volumeGuard_->bulge(base, held, c.volumeBulgeRings, positions_);
-    // A bulge that crosses skin goes first, before the correction under it (spread: all of it).
-    if (c.intersectionGuard)
-      intersectionGuard_->apply(unbulged, held, 0, true, positions_, guarded);
   }
   if (c.intersectionGuard)
-    intersectionGuard_->apply(base, held, c.intersectionHalvings,
-                              c.mode == CorrectionMode::Stateless, positions_, guarded);
+    intersectionGuard_->apply(base, unbulged.empty() ? nullptr : &unbulged, held,
+                              c.intersectionHalvings, c.mode == CorrectionMode::Stateless,
+                              positions_, guarded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

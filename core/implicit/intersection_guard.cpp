@@ -7,13 +7,16 @@
 
 namespace isoskin {
 
-IntersectionGuard::IntersectionGuard(const RestMesh& mesh) : triangles_(mesh.triangles) {}
+IntersectionGuard::IntersectionGuard(const RestMesh& mesh)
+    : triangles_(mesh.triangles), bvh_(mesh.positions, mesh.triangles) {}
 
-int IntersectionGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
+                             const std::vector<glm::dvec3>* lastStep, const std::vector<bool>& held,
                              int halvings, bool spread, std::vector<glm::dvec3>& positions,
-                             std::vector<bool>& guarded) const {
+                             std::vector<bool>& guarded) {
   const size_t n = positions.size();
-  if (base.size() != n || held.size() != n || guarded.size() != n)
+  if (base.size() != n || held.size() != n || guarded.size() != n ||
+      (lastStep && lastStep->size() != n))
     throw std::invalid_argument("IntersectionGuard::apply: one entry per vertex in every array");
   const std::vector<glm::dvec3> input = positions;
   std::vector<glm::vec3> now(n), was(n);
@@ -23,19 +26,26 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base, const std::vec
     was[w] = glm::vec3(base[w]);
     moved[w] = now[w] != was[w];
   }
-  // Every state of the guard lies between `base` and `positions`: one tree for all rounds.
+  if (moved == std::vector<bool>(n, false)) return 0;
+  // Every state of the guard lies between `base`, `lastStep` and `positions`: one tree for all
+  // rounds.
   std::vector<Box3> boxes = triangleBoxes(now, triangles_);
   for (size_t t = 0; t < triangles_.size(); ++t)
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
       boxes[t].grow(was[triangles_[t][k]]);
-  const TriangleBvh bvh(std::move(boxes));
+      if (lastStep) boxes[t].grow(glm::vec3((*lastStep)[triangles_[t][k]]));
+    }
+  bvh_.refit(std::move(boxes));
+  const TriangleBvh& bvh = bvh_;
   std::vector<bool> tested(triangles_.size());
-  auto pairsOfMoved = [&]() {
+  // The crossing pairs with a triangle of a `moved` vertex, at `now`.
+  auto pairsOfMoved = [&](bool query) {
     for (size_t t = 0; t < triangles_.size(); ++t) {
       const glm::uvec3& tri = triangles_[t];
       tested[t] = moved[tri.x] || moved[tri.y] || moved[tri.z];
     }
-    return intersectingTrianglePairs(bvh, now, triangles_, triangles_, tested);
+    return query ? intersectingTrianglePairs(bvh, now, triangles_, triangles_, tested)
+                 : std::vector<TrianglePair>{};
   };
 
   auto crossesAtBase = [&](const TrianglePair& p) {
@@ -43,10 +53,11 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base, const std::vec
     const glm::uvec3& b = triangles_[p.second];
     return trianglesIntersect(was[a.x], was[a.y], was[a.z], was[b.x], was[b.y], was[b.z]);
   };
-  std::vector<TrianglePair> pairs = pairsOfMoved();
+  std::vector<TrianglePair> pairs = pairsOfMoved(true);
   std::vector<bool> frozen(n);  // taken back once into a new crossing: stays where it was
   std::vector<uint32_t> marked;
   std::vector<glm::dvec3> previous(n);
+  std::vector<int> halved(n, 0);
   int round = 0;
   for (;; ++round) {
     std::fill(moved.begin(), moved.end(), false);
@@ -67,13 +78,18 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base, const std::vec
       if (moved[w]) marked.push_back(static_cast<uint32_t>(w));
     if (marked.empty()) break;
 
-    // The crossings among the triangles the round moves, before it.
-    const std::vector<TrianglePair> crossing = pairsOfMoved();
-    // Halve first, so a crossing by a hair costs a hair of the correction; undo in the end.
-    const double keep = round < halvings ? 0.5 : 0.0;
+    // The crossings among the triangles the round moves, before it (for the freeze rule).
+    const std::vector<TrianglePair> crossing = pairsOfMoved(!spread);
+    // The last step goes whole; then halve, so a crossing by a hair costs a hair of the
+    // correction; undo in the end.
     for (uint32_t w : marked) {
       previous[w] = positions[w];
-      positions[w] = base[w] + keep * (positions[w] - base[w]);
+      if (lastStep && positions[w] != (*lastStep)[w] && halved[w] == 0) {
+        positions[w] = (*lastStep)[w];
+      } else {
+        const double keep = halved[w]++ < halvings ? 0.5 : 0.0;
+        positions[w] = base[w] + keep * (positions[w] - base[w]);
+      }
       now[w] = glm::vec3(positions[w]);
     }
     // Unless spreading, a vertex that the move takes into a crossing that neither the round

@@ -183,6 +183,24 @@ TriangleBvh::TriangleBvh(std::vector<Box3> boxes) : boxes_(std::move(boxes)) {
   build(centroids);
 }
 
+void TriangleBvh::refit(std::vector<Box3> boxes) {
+  if (boxes.size() != boxes_.size())
+    throw std::invalid_argument("TriangleBvh::refit: one box per triangle of the tree");
+  boxes_ = std::move(boxes);
+  // Children come after their parent in nodes_: from the back, every child is done first.
+  for (size_t i = nodes_.size(); i-- > 0;) {
+    Node& node = nodes_[i];
+    node.box = Box3{};
+    if (node.count > 0) {
+      for (uint32_t k = node.first; k < node.first + node.count; ++k)
+        node.box.grow(boxes_[order_[k]]);
+    } else {
+      node.box.grow(nodes_[node.first].box);
+      node.box.grow(nodes_[node.first + 1].box);
+    }
+  }
+}
+
 std::vector<Box3> triangleBoxes(const std::vector<glm::vec3>& positions,
                                 const std::vector<glm::uvec3>& triangles) {
   std::vector<Box3> boxes(triangles.size());

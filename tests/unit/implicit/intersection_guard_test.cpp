@@ -7,24 +7,26 @@ namespace {
 
 // Sheet A: a triangle in the plane z = 0 (vertices 0..2). Sheet B: a steep triangle above its
 // middle (vertices 3..5) whose lowest corner, vertex 3, is 0.05 above A in the base skinning.
-RestMesh twoSheets() {
-  RestMesh m;
-  m.triangles = {{0, 1, 2}, {3, 4, 5}};
-  return m;
-}
-
 std::vector<glm::dvec3> baseSkin() {
   return {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {0, 0, 0.05}, {0.2, 0, 1}, {-0.2, 0.1, 1}};
 }
 
+RestMesh twoSheets() {
+  RestMesh m;
+  for (const glm::dvec3& p : baseSkin())
+    m.positions.push_back(glm::vec3(p));
+  m.triangles = {{0, 1, 2}, {3, 4, 5}};
+  return m;
+}
+
 TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {
-  const IntersectionGuard guard(twoSheets());
+  IntersectionGuard guard(twoSheets());
   const std::vector<glm::dvec3> base = baseSkin();
   std::vector<glm::dvec3> p = base;
   p[3].z = -0.5;  // the correction pushed B's corner through A
   std::vector<bool> guarded(6, false);
   // Halved four times: -0.55 -> -0.275 -> -0.1375 -> -0.06875 -> -0.034375, above A at last.
-  EXPECT_EQ(guard.apply(base, std::vector<bool>(6, false), 4, true, p, guarded), 4);
+  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 4, true, p, guarded), 4);
   EXPECT_NEAR(p[3].z, 0.05 - 0.55 / 16.0, 1e-12);
   for (size_t w : {0, 1, 2, 4, 5})
     EXPECT_EQ(p[w], base[w]) << w;
@@ -33,35 +35,35 @@ TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {
   std::vector<glm::dvec3> q = base;
   q[3].z = -0.5;
   std::vector<bool> again(6, false);
-  guard.apply(base, std::vector<bool>(6, false), 2, true, q, again);  // then undone
+  guard.apply(base, nullptr, std::vector<bool>(6, false), 2, true, q, again);  // then undone
   EXPECT_EQ(q[3], base[3]);
 }
 
 TEST(IntersectionGuard, MovesWhatPressedIntoAContactNotTheContact) {
-  const IntersectionGuard guard(twoSheets());
+  IntersectionGuard guard(twoSheets());
   const std::vector<glm::dvec3> base = baseSkin();
   std::vector<glm::dvec3> p = base;
   p[0].z = 0.01;  // A's corner went to a contact surface (held)
   p[3].z = -0.5;
   std::vector<bool> held(6, false), guarded(6, false);
   held[0] = true;
-  guard.apply(base, held, 0, true, p, guarded);
+  guard.apply(base, nullptr, held, 0, true, p, guarded);
   EXPECT_EQ(p[0].z, 0.01);
   EXPECT_EQ(p[3], base[3]);
 }
 
 TEST(IntersectionGuard, LeavesTheBaseSkinningsOwnCrossingsAndUncrossedSkinAlone) {
-  const IntersectionGuard guard(twoSheets());
+  IntersectionGuard guard(twoSheets());
   std::vector<glm::dvec3> base = baseSkin();
   base[3].z = -0.2;  // the base already crosses
   std::vector<glm::dvec3> p = base;
   p[3].z = -0.4;
   p[4].x = 0.3;
   std::vector<bool> guarded(6, false);
-  EXPECT_EQ(guard.apply(base, std::vector<bool>(6, false), 3, true, p, guarded), 0);
+  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 3, true, p, guarded), 0);
   EXPECT_EQ(p[3].z, -0.4);
   EXPECT_EQ(guarded, std::vector<bool>(6, false));
-  EXPECT_THROW(guard.apply(base, std::vector<bool>(5, false), 3, true, p, guarded),
+  EXPECT_THROW(guard.apply(base, nullptr, std::vector<bool>(5, false), 3, true, p, guarded),
                std::invalid_argument);
 }
 

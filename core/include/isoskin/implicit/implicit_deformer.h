@@ -141,17 +141,17 @@ class ImplicitDeformer : public Deformer {
   std::unique_ptr<BakedFields> fields_;
   std::unique_ptr<GlobalField> field_;
   std::unique_ptr<Threads> threads_;
-  std::vector<uint32_t> representative_;         // per welded vertex: its first file vertex
-  SkinBinding binding_;                          // per welded vertex: own bones, iso, confidence
-  VertexRows neighbours_;                        // welded one-rings (RestMesh::neighbours)
-  OneRingWeights rings_;                         // welded one-rings, mean-value weights at rest
-  std::unique_ptr<VolumeGuard> volumeGuard_;     // rest volumes of the closed pieces
+  std::vector<uint32_t> representative_;      // per welded vertex: its first file vertex
+  SkinBinding binding_;                       // per welded vertex: own bones, iso, confidence
+  VertexRows neighbours_;                     // welded one-rings (RestMesh::neighbours)
+  OneRingWeights rings_;                      // welded one-rings, mean-value weights at rest
+  std::unique_ptr<VolumeGuard> volumeGuard_;  // rest volumes of the closed pieces
   std::unique_ptr<IntersectionGuard> intersectionGuard_;  // the welded triangles
-  std::vector<glm::vec3> base_;                  // per file vertex, last frame
-  std::vector<Correction> corrections_;          // per file vertex, last frame
-  std::vector<glm::dvec3> positions_, scratch_;  // per welded vertex
-  std::vector<int16_t> contacts_;                // per welded vertex, last frame
-  std::unique_ptr<IsoTracker> tracker_;          // correction.mode = tracking
+  std::vector<glm::vec3> base_;                           // per file vertex, last frame
+  std::vector<Correction> corrections_;                   // per file vertex, last frame
+  std::vector<glm::dvec3> positions_, scratch_;           // per welded vertex
+  std::vector<int16_t> contacts_;                         // per welded vertex, last frame
+  std::unique_ptr<IsoTracker> tracker_;                   // correction.mode = tracking
 };
 
 }  // namespace isoskin

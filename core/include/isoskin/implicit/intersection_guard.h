@@ -11,33 +11,38 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/quality/triangle_bvh.h"
 #include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
 
 class IntersectionGuard {
  public:
-  /// Keeps the welded triangles of `mesh` (RestMesh::triangles).
+  /// Keeps the welded triangles of `mesh` (RestMesh::triangles) and a box tree over them at
+  /// rest, refitted to each frame.
   explicit IntersectionGuard(const RestMesh& mesh);
 
-  /// One entry per welded vertex in `base`, `held`, `positions` and `guarded`; posed, model
-  /// frame. In rounds, while some pair of triangles that share no welded vertex intersects at
-  /// `positions` but not at `base` (trianglesIntersect, float positions as the quality metrics
-  /// test them), the displacement positions - base of the pair's corrected vertices is halved,
-  /// `halvings` times, then undone. Contact vertices (`held`) are taken back only when the pair
-  /// has no other corrected vertex: what pressed into a contact moves, not the contact, which
-  /// would go back into the base skinning's interpenetration. A vertex that a round takes into
-  /// a crossing that neither that round found nor the base has goes back to where it was and
-  /// moves no more: taking skin back does not cross it with skin still corrected, and the
-  /// guard adds no crossing but the base's own. With `spread`, such a crossing is taken back
-  /// in the next round instead, up to `base` itself: for a `base` that is the correction minus
-  /// a last step (the volume guard's bulge), all of which may go. Sets guarded[w] for the
-  /// vertices it moved; returns the rounds it made (0: nothing crossed).
-  int apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held, int halvings,
-            bool spread, std::vector<glm::dvec3>& positions, std::vector<bool>& guarded) const;
+  /// One entry per welded vertex in `base`, `held`, `positions`, `guarded` and `*lastStep`;
+  /// posed, model frame. In rounds, while some pair of triangles that share no welded vertex
+  /// intersects at `positions` but not at `base` (trianglesIntersect, float positions as the
+  /// quality metrics test them), each corrected vertex of the pair is taken back: first to
+  /// `*lastStep` when given (the correction without its last stage, the volume guard's bulge),
+  /// then its displacement from `base` is halved, `halvings` times, then undone. Contact
+  /// vertices (`held`) are taken back only when the pair has no other corrected vertex: what
+  /// pressed into a contact moves, not the contact, which would go back into the base
+  /// skinning's interpenetration. With `spread`, a crossing that taking skin back makes with
+  /// skin still corrected is taken back in the next round, up to `base` itself: nothing is left
+  /// crossing that does not cross in `base`. Without, a vertex that a round takes into a
+  /// crossing that neither the round found nor `base` has goes back to where it was and moves no
+  /// more: the guard adds no crossing but the base's own. Sets guarded[w] for the vertices it
+  /// moved; returns the rounds it made (0: nothing crossed).
+  int apply(const std::vector<glm::dvec3>& base, const std::vector<glm::dvec3>* lastStep,
+            const std::vector<bool>& held, int halvings, bool spread,
+            std::vector<glm::dvec3>& positions, std::vector<bool>& guarded);
 
  private:
   std::vector<glm::uvec3> triangles_;  // welded ids
+  TriangleBvh bvh_;                    // rest splits; boxes of the frame being guarded
 };
 
 }  // namespace isoskin

@@ -42,6 +42,10 @@ class TriangleBvh {
   /// From one box per triangle (triangleBoxes, or boxes that hold a triangle over a motion).
   explicit TriangleBvh(std::vector<Box3> boxes);
 
+  /// Keeps the tree's splits and takes new boxes, one per triangle in input order (the same
+  /// triangles moved: a posed mesh refits the tree of its rest pose in linear time).
+  void refit(std::vector<Box3> boxes);
+
   size_t triangleCount() const { return boxes_.size(); }
   /// The box of triangle `t` (input order).
   const Box3& triangleBox(uint32_t t) const { return boxes_[t]; }
