@@ -57,6 +57,11 @@ TEST_P(ImplicitOnModels, FiniteBoundedAndAheadOfLbs) {
   implicit.deform(poseAt(frames.back()), out);
   for (const glm::vec3& p : out)
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  // Do no harm (intersection_guard.h): nothing crosses that the base skinning does not cross.
+  const std::vector<TrianglePair> corrected = newIntersectingPairs(rest, out);
+  const std::vector<TrianglePair> base = newIntersectingPairs(rest, implicit.lastBase());
+  EXPECT_TRUE(std::includes(base.begin(), base.end(), corrected.begin(), corrected.end()))
+      << corrected.size() << " pairs cross after the correction, " << base.size() << " before";
 
   std::printf(
       "%s %s, %zu frames: volume lbs %.2f%% implicit %.2f%%; self-intersections lbs "

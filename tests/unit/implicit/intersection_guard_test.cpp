@@ -67,5 +67,34 @@ TEST(IntersectionGuard, LeavesTheBaseSkinningsOwnCrossingsAndUncrossedSkinAlone)
                std::invalid_argument);
 }
 
+// A third sheet C, far away in the base skinning, was corrected to just above B's corner: taking
+// the corner back would cross C.
+TEST(IntersectionGuard, TakingSkinBackDoesNotCrossItWithSkinStillCorrected) {
+  RestMesh m = twoSheets();
+  std::vector<glm::dvec3> base = baseSkin();
+  for (const glm::dvec3& q : {glm::dvec3(5, 5, 5), glm::dvec3(6, 5, 5), glm::dvec3(5, 6, 5)}) {
+    base.push_back(q);
+    m.positions.push_back(glm::vec3(q));
+  }
+  m.triangles.push_back({6, 7, 8});
+  std::vector<glm::dvec3> corrected = base;
+  corrected[3].z = -0.5;
+  corrected[6] = {-0.005, -0.005, 0.06};
+  corrected[7] = {0.005, -0.005, 0.06};
+  corrected[8] = {0.0, 0.005, 0.06};
+  const std::vector<bool> held(9, false);
+
+  IntersectionGuard guard(m);
+  std::vector<glm::dvec3> p = corrected;
+  std::vector<bool> guarded(9, false);
+  guard.apply(base, nullptr, held, 0, false, p, guarded);
+  EXPECT_EQ(p, corrected);  // the corner stays: one crossing (A, B), not a new one (B, C)
+  EXPECT_EQ(guarded, std::vector<bool>(9, false));
+
+  p = corrected;
+  guard.apply(base, nullptr, held, 0, true, p, guarded);  // spreading: C goes back too
+  EXPECT_EQ(p, base);
+}
+
 }  // namespace
 }  // namespace isoskin
