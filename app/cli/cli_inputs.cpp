@@ -89,9 +89,24 @@ ImplicitSkinningParams loadParamsOption(const std::string& path) {
   return path.empty() ? ImplicitSkinningParams{} : loadParams(path);
 }
 
+BakedFields loadFieldsOption(const std::string& path, const Rig* rig) {
+  ProgressLine progress;
+  progress.start("read fields");
+  BakedFields fields;
+  try {
+    fields = loadFieldsIsolated(path, gImportLimits, progress);
+  } catch (const Cancelled&) {
+    progress.end();
+    throw;
+  }
+  progress.end();
+  if (rig != nullptr) checkFieldsFor(fields, *rig, path);
+  return fields;
+}
+
 BakedFields fieldsFor(const Rig& rig, const ImplicitSkinningParams& params,
                       const std::string& fieldsPath, Progress& progress) {
-  if (!fieldsPath.empty()) return loadFieldsFor(fieldsPath, rig);
+  if (!fieldsPath.empty()) return loadFieldsOption(fieldsPath, &rig);
   std::vector<std::string> warnings;
   BakedFields fields = fitAndBakeFields(rig, params, progress, &warnings);
   printWarnings(warnings);

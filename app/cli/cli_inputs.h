@@ -47,8 +47,12 @@ const AnimationClip* findClipOption(const Rig& rig, const std::string& name);
 /// The parameters in `path` (--params), or the defaults when it is empty.
 ImplicitSkinningParams loadParamsOption(const std::string& path);
 
-/// The fields for `rig`: read from `fieldsPath` (--fields; refused when baked for another
-/// model) or, when it is empty, baked with `params`, printing the sampling warnings.
+/// The fields in `path` (a .vdb from 'bake'), read by loadFieldsIsolated under importLimits();
+/// checked against `rig` when it is given (refused when baked for another model).
+BakedFields loadFieldsOption(const std::string& path, const Rig* rig);
+
+/// The fields for `rig`: read from `fieldsPath` (--fields; loadFieldsOption) or, when it is
+/// empty, baked with `params`, printing the sampling warnings.
 BakedFields fieldsFor(const Rig& rig, const ImplicitSkinningParams& params,
                       const std::string& fieldsPath, Progress& progress);
 

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_inputs.h"
 #include "commands.h"
 #include "isoskin/base/error.h"
 #include "isoskin/fields/field_io.h"
@@ -27,7 +28,7 @@ Command addIsosurfaceCommand(CLI::App& app) {
       ->default_val(0.5);
   cmd->add_option("-o,--output", o->output, "OUT.obj, one object per bone")->required();
   return [o]() {
-    const BakedFields fields = loadFields(o->fields);
+    const BakedFields fields = loadFieldsOption(o->fields, nullptr);
     std::vector<const BoneField*> chosen;
     for (const std::string& name : o->bones) {
       const BoneField* f = fields.findBone(name);

@@ -127,7 +127,7 @@ Command addRenderCommand(CLI::App& app) {
     std::unique_ptr<BakedFields> baked;
     if (implicit || layers[ui::Layer::IsoSurfaces]) {
       if (!o->fields.empty()) {
-        baked = std::make_unique<BakedFields>(loadFieldsFor(o->fields, posed.rig));
+        baked = std::make_unique<BakedFields>(loadFieldsOption(o->fields, &posed.rig));
       } else {
         std::vector<std::string> warnings;
         baked = std::make_unique<BakedFields>(

@@ -1,6 +1,8 @@
 // isoskin-import: reads one model (and its animation files) for isoskin-cli and isoskin in a
-// process of its own, under limits, and hands the rig back (isoskin/rig/import_sandbox.h).
+// process of its own, under limits, and hands the rig back (isoskin/rig/import_sandbox.h); reads
+// baked fields the same way (isoskin/fields/field_io.h, loadFieldsIsolated).
 
+#include "isoskin/fields/field_io.h"
 #include "isoskin/rig/import_sandbox.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -13,5 +15,5 @@ extern "C" const char* __asan_default_options() {
 #endif
 
 int main(int argc, char** argv) {
-  return isoskin::importWorkerMain(argc, argv);
+  return isoskin::importWorkerMain(argc, argv, {{"--fields", isoskin::fieldsWorkerTask}});
 }

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
+#include <utility>
 
 #include <openvdb/io/File.h>
 #include <openvdb/io/Stream.h>
@@ -122,14 +124,13 @@ void checkValues(const GridT& grid, const std::string& path, Check&& ok) {
                                  "out of range");
 }
 
-}  // namespace
-
-void saveFields(const std::string& path, const BakedFields& fields) {
+// The grids and file metadata saveFields writes. Shallow copies share the voxels but carry their
+// own name and metadata.
+std::pair<openvdb::GridPtrVec, openvdb::MetaMap> gridsOf(const BakedFields& fields) {
   initialiseOpenVdb();
   openvdb::GridPtrVec grids;
   for (const BoneField& bone : fields.bones) {
     if (bone.empty()) continue;
-    // Shallow copies share the voxels but carry their own name and metadata.
     openvdb::GridBase::Ptr value = bone.grids()->value->copyGrid();
     openvdb::GridBase::Ptr gradient = bone.grids()->gradient->copyGrid();
     writeInfo(bone.info(), "f", *value);
@@ -141,30 +142,18 @@ void saveFields(const std::string& path, const BakedFields& fields) {
   fileMeta.insertMeta("isoskin_version", openvdb::StringMetadata("isoskin 0.1.0"));
   fileMeta.insertMeta("isoskin_model", openvdb::StringMetadata(fields.model));
   fileMeta.insertMeta("isoskin_params", openvdb::StringMetadata(paramsToJson(fields.params, -1)));
-  AtomicFile out(path);
-  try {
-    openvdb::io::File file(out.tempPath());
-    file.write(grids, fileMeta);
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path, "cannot write the fields: " + libraryMessage(e.what()));
-  }
-  out.commit();
+  return {std::move(grids), std::move(fileMeta)};
 }
 
-BakedFields loadFields(const std::string& path) {
+// Reads the fields from an OpenVDB stream; `path` names it in the errors.
+BakedFields readFields(std::istream& in, const std::string& path) {
   initialiseOpenVdb();
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "no such file");
-  if (!fs::is_regular_file(path, ec)) throw InputError(path, "not a regular file");
-  if (fs::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
   openvdb::GridPtrVecPtr grids;
   openvdb::MetaMap::Ptr fileMeta;
   try {
-    // Read as a stream that throws on a short read: OpenVDB does not check every read, and at
-    // the end of a truncated file it took an unread (arbitrary) string length, allocating and
-    // quoting up to 4 GB.
-    std::ifstream in(path, std::ios::binary);
+    // A stream that throws on a short read: OpenVDB does not check every read, and at the end
+    // of a truncated file it took an unread (arbitrary) string length, allocating and quoting
+    // up to 4 GB.
     in.exceptions(std::ios::failbit | std::ios::badbit);
     openvdb::io::Stream stream(in, /*delayLoad=*/false);
     grids = stream.getGrids();
@@ -218,8 +207,44 @@ BakedFields loadFields(const std::string& path) {
   return out;
 }
 
-BakedFields loadFieldsFor(const std::string& path, const Rig& rig) {
-  BakedFields fields = loadFields(path);
+}  // namespace
+
+void saveFields(const std::string& path, const BakedFields& fields) {
+  const auto [grids, fileMeta] = gridsOf(fields);
+  AtomicFile out(path);
+  try {
+    openvdb::io::File file(out.tempPath());
+    file.write(grids, fileMeta);
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw InputError(path, "cannot write the fields: " + libraryMessage(e.what()));
+  }
+  out.commit();
+}
+
+BakedFields loadFields(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "no such file");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "not a regular file");
+  if (fs::file_size(path, ec) == 0) throw InputError(path, "the file is empty");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open the file");
+  return readFields(in, path);
+}
+
+std::string encodeFields(const BakedFields& fields) {
+  const auto [grids, fileMeta] = gridsOf(fields);
+  std::ostringstream out(std::ios::binary);
+  openvdb::io::Stream(out).write(grids, fileMeta);
+  return out.str();
+}
+
+BakedFields decodeFields(const std::string& bytes, const std::string& path) {
+  std::istringstream in(bytes, std::ios::binary);
+  return readFields(in, path);
+}
+
+void checkFieldsFor(const BakedFields& fields, const Rig& rig, const std::string& path) {
   for (const BoneField& f : fields.bones) {
     const int j = f.info().joint;
     if (j < 0 || static_cast<size_t>(j) >= rig.joints.size() ||
@@ -228,6 +253,21 @@ BakedFields loadFieldsFor(const std::string& path, const Rig& rig) {
                                  rig.name + "' has no joint " + std::to_string(j) + " named '" +
                                  f.info().bone + "'");
   }
+}
+
+BakedFields loadFieldsIsolated(const std::string& path, const ImportLimits& limits,
+                               Progress& progress) {
+  return decodeFields(
+      runIsolated({"--fields", path}, path, "the fields reader (OpenVDB)", limits, progress), path);
+}
+
+std::string fieldsWorkerTask(const std::vector<std::string>& args) {
+  return encodeFields(loadFields(args.at(0)));
+}
+
+BakedFields loadFieldsFor(const std::string& path, const Rig& rig) {
+  BakedFields fields = loadFields(path);
+  checkFieldsFor(fields, rig, path);
   return fields;
 }
 

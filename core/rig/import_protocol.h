@@ -12,6 +12,7 @@ constexpr int kAnswerFd = 3;
 enum Frame : char {
   kReading = 'F',  // payload: the path of the file the worker starts to read
   kRig = 'R',      // payload: encodeImport(rig, report); the last frame
+  kAnswer = 'A',   // payload: what a worker task returned (runIsolated); the last frame
   kError = 'E',    // payload: the InputError's source, '\0', its problem; the last frame
 };
 

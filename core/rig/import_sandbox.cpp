@@ -217,9 +217,10 @@ std::string importWorkerPath() {
   return {};
 }
 
-Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& animFiles,
-                    ImportReport& report, const ImportLimits& limits, Progress& progress) {
-  if (model == "default" && animFiles.empty()) return loadRig(model, animFiles, report);
+namespace {
+
+std::string runWorker(const std::vector<std::string>& inputs, const std::string& file, char want,
+                      const std::string& reader, const ImportLimits& limits, Progress& progress) {
   const std::string program = importWorkerPath();
   if (program.empty())
     throw std::runtime_error(
@@ -227,8 +228,8 @@ Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& an
         "../libexec/isoskin/, or named by ISOSKIN_IMPORT_WORKER)");
 
   std::vector<std::string> args{std::to_string(limits.memoryBytes),
-                                std::to_string(limits.cpuSeconds), model};
-  args.insert(args.end(), animFiles.begin(), animFiles.end());
+                                std::to_string(limits.cpuSeconds)};
+  args.insert(args.end(), inputs.begin(), inputs.end());
   Pipe answerPipe, diagnosticsPipe;
   Worker worker(program, args, answerPipe, diagnosticsPipe);
 
@@ -255,48 +256,63 @@ Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& an
   }
   const int status = worker.reap();
 
-  const Answer a = parseFrames(answer);
-  const std::string file = a.reading.empty() ? model : a.reading;
+  Answer a = parseFrames(answer);
+  const std::string reading = a.reading.empty() ? file : a.reading;
   const std::string memoryLimit = "reading it needs more memory than the import limit of " +
                                   mib(limits.memoryBytes) +
                                   " (the file is corrupt or far too large)";
-  if (stop == Stop::kMemory) throw InputError(file, memoryLimit);
+  if (stop == Stop::kMemory) throw InputError(reading, memoryLimit);
   if (stop == Stop::kWall)
-    throw InputError(file, "reading it takes longer than the import limit of " +
-                               std::to_string(static_cast<long>(limits.wallSeconds)) +
-                               " s (the file is corrupt or far too large)");
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && a.last == kRig) {
-    Rig rig;
-    ImportReport got;
-    decodeImport(a.payload, model, rig, got);
-    std::vector<std::string> warnings = std::move(report.warnings);
-    warnings.insert(warnings.end(), got.warnings.begin(), got.warnings.end());
-    report = std::move(got);
-    report.warnings = std::move(warnings);
-    return rig;
-  }
+    throw InputError(reading, "reading it takes longer than the import limit of " +
+                                  std::to_string(static_cast<long>(limits.wallSeconds)) +
+                                  " s (the file is corrupt or far too large)");
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && a.last == want) return std::move(a.payload);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && a.last == kError) {
     const size_t split = a.payload.find('\0');
     if (split != std::string::npos)
       throw InputError(a.payload.substr(0, split), a.payload.substr(split + 1));
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory)
-    throw InputError(file, memoryLimit);
+    throw InputError(reading, memoryLimit);
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
-    throw InputError(file, "reading it takes more CPU time than the import limit of " +
-                               std::to_string(static_cast<long>(limits.cpuSeconds)) +
-                               " s (the file is corrupt or far too large)");
+    throw InputError(reading, "reading it takes more CPU time than the import limit of " +
+                                  std::to_string(static_cast<long>(limits.cpuSeconds)) +
+                                  " s (the file is corrupt or far too large)");
   const std::string said = lastLine(diagnostics);
   const std::string detail = said.empty() ? "" : ": " + said;
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT)
-    throw InputError(file, "the importer (Assimp) gave up on the file and aborted" + detail +
-                               " (the file is corrupt or uses what Assimp cannot read)");
+    throw InputError(reading, reader + " gave up on the file and aborted" + detail +
+                                  " (the file is corrupt or uses what it cannot read)");
   if (WIFSIGNALED(status))
-    throw InputError(file, "the importer crashed on the file (" + signalName(WTERMSIG(status)) +
-                               ")" + detail + " (the file is corrupt)");
-  throw InputError(file, "the import worker failed (exit " +
-                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
-                             detail);
+    throw InputError(reading, reader + " crashed on the file (" + signalName(WTERMSIG(status)) +
+                                  ")" + detail + " (the file is corrupt)");
+  throw InputError(reading, "the import worker failed (exit " +
+                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")" +
+                                detail);
+}
+
+}  // namespace
+
+Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& animFiles,
+                    ImportReport& report, const ImportLimits& limits, Progress& progress) {
+  if (model == "default" && animFiles.empty()) return loadRig(model, animFiles, report);
+  std::vector<std::string> inputs{model};
+  inputs.insert(inputs.end(), animFiles.begin(), animFiles.end());
+  const std::string payload =
+      runWorker(inputs, model, kRig, "the importer (Assimp)", limits, progress);
+  Rig rig;
+  ImportReport got;
+  decodeImport(payload, model, rig, got);
+  std::vector<std::string> warnings = std::move(report.warnings);
+  warnings.insert(warnings.end(), got.warnings.begin(), got.warnings.end());
+  report = std::move(got);
+  report.warnings = std::move(warnings);
+  return rig;
+}
+
+std::string runIsolated(const std::vector<std::string>& task, const std::string& file,
+                        const std::string& reader, const ImportLimits& limits, Progress& progress) {
+  return runWorker(task, file, kAnswer, reader, limits, progress);
 }
 
 }  // namespace isoskin

@@ -88,13 +88,14 @@ void applyLimits(uint64_t memoryBytes, double cpuSeconds) {
 
 }  // namespace
 
-int importWorkerMain(int argc, char** argv) {
+int importWorkerMain(int argc, char** argv, const std::map<std::string, WorkerTask>& tasks) {
   // Die with the caller, whatever kills it.
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() == 1) return kExitNoAnswer;
   if (argc < 4) {
     std::fprintf(stderr,
                  "usage: isoskin-import MEMORY_BYTES CPU_SECONDS MODEL [ANIM...]\n"
+                 "       isoskin-import MEMORY_BYTES CPU_SECONDS TASK FILE [ARG...]\n"
                  "(started by isoskin to read a model file in a separate process; its answer "
                  "goes to file descriptor %d)\n",
                  kAnswerFd);
@@ -103,6 +104,13 @@ int importWorkerMain(int argc, char** argv) {
   applyLimits(std::strtoull(argv[1], nullptr, 10), std::strtod(argv[2], nullptr));
   std::string reading = argv[3];
   try {
+    if (const auto task = tasks.find(reading); task != tasks.end() && argc >= 5) {
+      const std::vector<std::string> args(argv + 4, argv + argc);
+      reading = args.front();
+      sendFrame(kReading, reading);
+      sendFrame(kAnswer, task->second(args));
+      _exit(0);
+    }
     ImportReport report;
     sendFrame(kReading, reading);
     Rig rig = reading == "default" ? makeArmRig() : importRig(reading, report);

@@ -347,12 +347,14 @@ set(fuzz_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz)
 isoskin_cli_test(fuzz_params_number_out_of_range 1 ARGS bake default
                  --params ${fuzz_data}/params/number_out_of_range.json -o ${tmp}/nr.vdb NO_FILE ${tmp}/nr.vdb
                  STDERR "number_out_of_range.json: not valid JSON: .*number overflow parsing '1e999'")
+# Only the import worker parses a .vdb (loadFieldsIsolated): the 103 TB it declares is the
+# worker's out-of-memory (under ASan, its allocation-size-too-big report).
 isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
                  --fields ${fuzz_data}/fields/impossible_blosc_size.vdb
-                 STDERR "impossible_blosc_size.vdb: not a readable OpenVDB file \\(it declares impossible sizes\\)")
-# Under ASan a throwing new that cannot be met ends the process (asan_new_delete reports the
-# out-of-memory whatever allocator_may_return_null says), so the bad_alloc this test checks
-# cannot happen there; the dev stage runs it, and the fields fuzzer caps new to reach it.
-if(ISOSKIN_SANITIZE)
-  set_tests_properties(cli.fuzz_fields_impossible_size PROPERTIES DISABLED TRUE)
-endif()
+                 STDERR "impossible_blosc_size.vdb: (reading it needs more memory than the import limit|the import worker failed|the fields reader \\(OpenVDB\\))")
+# A raw block declared longer than its leaf buffer: OpenVDB reads it before checking its length
+# (a heap overflow) and the worker dies of it (under ASan it reports the overflow and exits 1).
+isoskin_cli_test(fuzz_fields_overlong_raw_block 1 ARGS isosurface
+                 ${fuzz_data}/fields/blosc_overlong_raw_block.vdb -o ${tmp}/orb.obj
+                 NO_FILE ${tmp}/orb.obj
+                 STDERR "blosc_overlong_raw_block.vdb: (the fields reader \\(OpenVDB\\) (gave up on the file and aborted|crashed)|the import worker failed)")

@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "isoskin/base/error.h"
+#include "isoskin/fields/field_io.h"
+#include "isoskin/fields/fit_and_bake.h"
+#include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/import_sandbox.h"
 #include "isoskin/rig/rig_import.h"
 #include "rig_compare.h"
@@ -75,6 +78,38 @@ TEST(ImportSandbox, RefusalKeepsItsMessage) {
   ImportReport report;
   try {
     loadRigIsolated(missing, {}, report);
+    FAIL() << "no error for a missing file";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), missing);
+    EXPECT_EQ(e.problem(), "no such file");
+  }
+}
+
+// Fields read by the worker come back as loadFields reads them in-process, and its refusals
+// keep their message.
+TEST(ImportSandbox, FieldsComeBackAsReadInProcess) {
+  ImplicitSkinningParams params;
+  params.field.resolution = 12;
+  const Rig rig = makeArmRig();
+  const std::string path = (scratch() / "arm.vdb").string();
+  saveFields(path, fitAndBakeFields(rig, params));
+  const BakedFields direct = loadFields(path);
+  const BakedFields isolated = loadFieldsIsolated(path);
+  EXPECT_EQ(isolated.model, direct.model);
+  EXPECT_EQ(paramsToJson(isolated.params), paramsToJson(direct.params));
+  ASSERT_EQ(isolated.bones.size(), direct.bones.size());
+  for (size_t b = 0; b < direct.bones.size(); ++b) {
+    EXPECT_EQ(isolated.bones[b].info().bone, direct.bones[b].info().bone);
+    EXPECT_EQ(isolated.bones[b].info().activeVoxels, direct.bones[b].info().activeVoxels);
+    FieldSampler a(direct.bones[b]), c(isolated.bones[b]);
+    for (const glm::vec3& p : rig.restPositions) {
+      ASSERT_EQ(a.sample(glm::dvec3(p)).value, c.sample(glm::dvec3(p)).value);
+      ASSERT_EQ(a.sample(glm::dvec3(p)).gradient, c.sample(glm::dvec3(p)).gradient);
+    }
+  }
+  const std::string missing = (scratch() / "missing.vdb").string();
+  try {
+    loadFieldsIsolated(missing);
     FAIL() << "no error for a missing file";
   } catch (const InputError& e) {
     EXPECT_EQ(e.source(), missing);

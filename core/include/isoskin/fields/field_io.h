@@ -8,8 +8,11 @@
 // the fit's figures; per file isoskin_model, isoskin_params (JSON) and isoskin_version.
 
 #include <string>
+#include <vector>
 
+#include "isoskin/base/progress.h"
 #include "isoskin/fields/bone_field.h"
+#include "isoskin/rig/import_sandbox.h"
 #include "isoskin/rig/rig.h"
 
 namespace isoskin {
@@ -23,8 +26,29 @@ void saveFields(const std::string& path, const BakedFields& fields);
 /// non-finite data. The bones come back in the order they were saved.
 BakedFields loadFields(const std::string& path);
 
-/// loadFields, then checks that the fields belong to `rig`: each bone's joint index exists and
-/// carries the same name. Throws InputError naming the file and the first bone that does not.
+/// loadFields, then checkFieldsFor.
 BakedFields loadFieldsFor(const std::string& path, const Rig& rig);
+
+/// Checks that the fields belong to `rig`: each bone's joint index exists and carries the same
+/// name. Throws InputError naming `path` and the first bone that does not.
+void checkFieldsFor(const BakedFields& fields, const Rig& rig, const std::string& path);
+
+/// loadFields(path) in the import worker (import_sandbox.h: the task fieldsWorkerTask) under
+/// `limits`: OpenVDB (10) trusts the sizes a file declares (an uncompressed block is read into
+/// its leaf buffer before its length is checked, a heap overflow on a corrupt file), so only
+/// the worker parses the file, and this process reads back the stream that OpenVDB wrote from
+/// the checked grids. Throws InputError naming the file for what loadFields refuses and for an
+/// abort, a crash or a limit reached in the worker; Cancelled when `progress` asks to stop.
+BakedFields loadFieldsIsolated(const std::string& path, const ImportLimits& limits = {},
+                               Progress& progress = noProgress());
+
+/// The worker's task "--fields": encodeFields(loadFields(args[0])).
+std::string fieldsWorkerTask(const std::vector<std::string>& args);
+
+/// The bytes saveFields writes, in memory (how the import worker hands fields back).
+std::string encodeFields(const BakedFields& fields);
+/// Reads bytes from encodeFields (or a whole .vdb file) with loadFields' checks; `path` names
+/// them in the errors.
+BakedFields decodeFields(const std::string& bytes, const std::string& path);
 
 }  // namespace isoskin

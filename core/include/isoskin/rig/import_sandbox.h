@@ -11,6 +11,8 @@
 // reaching a limit; the calling process never holds the half-read scene.
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,10 +52,22 @@ Rig loadRigIsolated(const std::string& model, const std::vector<std::string>& an
                     ImportReport& report, const ImportLimits& limits = {},
                     Progress& progress = noProgress());
 
+/// Runs a task of the worker (`task` = its name, as importWorkerMain's `tasks` know it, then
+/// its arguments; the first argument is the file it reads) under `limits`, and returns what the
+/// task returned. `reader` names what reads the file in the messages ("the fields reader
+/// (OpenVDB)"). The same errors as loadRigIsolated, naming the file.
+std::string runIsolated(const std::vector<std::string>& task, const std::string& file,
+                        const std::string& reader, const ImportLimits& limits, Progress& progress);
+
+/// A task of the worker: from its arguments, the bytes to hand back.
+using WorkerTask = std::function<std::string(const std::vector<std::string>& args)>;
+
 /// The worker's side: `isoskin-import MEMORY_BYTES CPU_SECONDS MODEL [ANIM...]` applies the
 /// limits to itself, runs loadRig, writes the answer on file descriptor 3 and ends the process
-/// (it returns only the usage error's exit code). Only the isoskin-import executable calls it.
-int importWorkerMain(int argc, char** argv);
+/// (it returns only the usage error's exit code); `... NAME ARGS...`, NAME a key of `tasks`,
+/// runs that task instead (the modules after rig add theirs: the fields reader). Only the
+/// isoskin-import executable calls it.
+int importWorkerMain(int argc, char** argv, const std::map<std::string, WorkerTask>& tasks = {});
 
 /// Where loadRigIsolated finds isoskin-import: $ISOSKIN_IMPORT_WORKER when set, else beside
 /// the running executable, else ../libexec/isoskin/ from it (installed), else in the build
