@@ -355,6 +355,6 @@ isoskin_cli_test(fuzz_fields_impossible_size 1 ARGS diagnose default --frame 0
 # A raw block declared longer than its leaf buffer: OpenVDB reads it before checking its length
 # (a heap overflow) and the worker dies of it (under ASan it reports the overflow and exits 1).
 isoskin_cli_test(fuzz_fields_overlong_raw_block 1 ARGS isosurface
-                 ${fuzz_data}/fields/blosc_overlong_raw_block.vdb -o ${tmp}/orb.obj
+                 ${fuzz_data}/sandbox/blosc_overlong_raw_block.vdb -o ${tmp}/orb.obj
                  NO_FILE ${tmp}/orb.obj
                  STDERR "blosc_overlong_raw_block.vdb: (the fields reader \\(OpenVDB\\) (gave up on the file and aborted|crashed)|the import worker failed)")
