@@ -41,6 +41,10 @@ class SharedProgress {
     return stop_;
   }
   bool stopped() const { return stop_; }
+  /// After the workers: the 100% a worker may have skipped (another held the lock) is said once.
+  void finish() {
+    if (!stop_ && progress_.wasInterrupted(100)) stop_ = true;
+  }
 
  private:
   Progress& progress_;
@@ -168,6 +172,7 @@ BakedFields bakeFields(const Rig& rig, const std::vector<BoneSamples>& samples,
                         fields[i] = bakeField(hrbf, infos[i], [&] { return shared.advance(1); });
                       }
                     });
+  shared.finish();
   progress.end();
   if (shared.stopped()) throw Cancelled();
   out.bones = std::move(fields);
