@@ -39,8 +39,25 @@ void printWarnings(const std::vector<std::string>& warnings) {
 }
 
 namespace {
+
 ImportLimits gImportLimits;
+
+// read(progress) under a ProgressLine named `name`; on Ctrl-C the line says it was interrupted.
+template <class Read>
+auto underProgressLine(const char* name, Read&& read) {
+  ProgressLine progress;
+  progress.start(name);
+  try {
+    auto result = read(progress);
+    progress.end();
+    return result;
+  } catch (const Cancelled&) {
+    progress.end();
+    throw;
+  }
 }
+
+}  // namespace
 
 void addImportLimitOptions(CLI::App& app) {
   // Subcommands made after this pass options they do not know up to the app.
@@ -64,16 +81,9 @@ Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
               ImportReport* report) {
   ImportReport local;
   ImportReport& r = report != nullptr ? *report : local;
-  ProgressLine progress;
-  progress.start("import");
-  Rig rig;
-  try {
-    rig = loadRigIsolated(model, anims, r, gImportLimits, progress);
-  } catch (const Cancelled&) {
-    progress.end();  // says it was interrupted
-    throw;
-  }
-  progress.end();
+  Rig rig = underProgressLine("import", [&](Progress& progress) {
+    return loadRigIsolated(model, anims, r, gImportLimits, progress);
+  });
   if (report == nullptr) printWarnings(r.warnings);
   return rig;
 }
@@ -90,16 +100,9 @@ ImplicitSkinningParams loadParamsOption(const std::string& path) {
 }
 
 BakedFields loadFieldsOption(const std::string& path, const Rig* rig) {
-  ProgressLine progress;
-  progress.start("read fields");
-  BakedFields fields;
-  try {
-    fields = loadFieldsIsolated(path, gImportLimits, progress);
-  } catch (const Cancelled&) {
-    progress.end();
-    throw;
-  }
-  progress.end();
+  BakedFields fields = underProgressLine("read fields", [&](Progress& progress) {
+    return loadFieldsIsolated(path, gImportLimits, progress);
+  });
   if (rig != nullptr) checkFieldsFor(fields, *rig, path);
   return fields;
 }

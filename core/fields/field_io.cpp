@@ -265,10 +265,4 @@ std::string fieldsWorkerTask(const std::vector<std::string>& args) {
   return encodeFields(loadFields(args.at(0)));
 }
 
-BakedFields loadFieldsFor(const std::string& path, const Rig& rig) {
-  BakedFields fields = loadFields(path);
-  checkFieldsFor(fields, rig, path);
-  return fields;
-}
-
 }  // namespace isoskin

@@ -85,25 +85,25 @@ void VolumeGuard::moveTowards(size_t k, double target, const std::vector<glm::dv
   volumeAt(t);
 }
 
-std::vector<double> VolumeGuard::deficits(const std::vector<glm::dvec3>& base,
-                                          const std::vector<bool>& held,
-                                          const std::vector<glm::dvec3>& positions,
-                                          bool againstBase) const {
+void VolumeGuard::checkSizes(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                             const std::vector<glm::dvec3>& positions) const {
   const size_t n = positions.size();
   if (base.size() != n || held.size() != n || n != component_.size())
     throw std::invalid_argument("VolumeGuard: one base position and flag per welded vertex");
+}
+
+std::vector<double> VolumeGuard::deficits(const std::vector<double>& targets,
+                                          const std::vector<glm::dvec3>& positions) const {
   std::vector<double> deficit(triangles_.size());
-  for (size_t k = 0; k < triangles_.size(); ++k) {
-    double target = restVolume_[k];
-    if (againstBase) target = std::min(target, volumeOf(triangles_[k], base));
-    deficit[k] = target - volumeOf(triangles_[k], positions);
-  }
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    deficit[k] = targets[k] - volumeOf(triangles_[k], positions);
   return deficit;
 }
 
 void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
                         std::vector<glm::dvec3>& positions) const {
-  const std::vector<double> deficit = deficits(base, held, positions, false);
+  checkSizes(base, held, positions);
+  const std::vector<double> deficit = deficits(restVolume_, positions);
   if (!anyPositive(deficit)) return;
   const std::vector<glm::dvec3> areaNormal = areaNormals(base, deficit);
   std::vector<glm::dvec3> inward(positions.size(), glm::dvec3(0.0));  // r_v
@@ -122,7 +122,11 @@ void VolumeGuard::apply(const std::vector<glm::dvec3>& base, const std::vector<b
 
 void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
                         int rings, std::vector<glm::dvec3>& positions) const {
-  const std::vector<double> deficit = deficits(base, held, positions, true);
+  checkSizes(base, held, positions);
+  std::vector<double> target = restVolume_;  // the correction takes no volume the base keeps
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    target[k] = std::min(target[k], volumeOf(triangles_[k], base));
+  const std::vector<double> deficit = deficits(target, positions);
   if (rings <= 0 || !anyPositive(deficit)) return;
   const size_t n = positions.size();
   if (neighbours_.vertexCount() != n)
@@ -167,7 +171,7 @@ void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<b
   }
   for (size_t k = 0; k < triangles_.size(); ++k)
     if (deficit[k] > 0.0 && contactLoss[k] > 0.0 && gain[k] > 0.0)
-      moveTowards(k, volumeOf(triangles_[k], positions) + deficit[k], out, positions);
+      moveTowards(k, target[k], out, positions);
 }
 
 }  // namespace isoskin

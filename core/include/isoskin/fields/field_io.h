@@ -26,9 +26,6 @@ void saveFields(const std::string& path, const BakedFields& fields);
 /// non-finite data. The bones come back in the order they were saved.
 BakedFields loadFields(const std::string& path);
 
-/// loadFields, then checkFieldsFor.
-BakedFields loadFieldsFor(const std::string& path, const Rig& rig);
-
 /// Checks that the fields belong to `rig`: each bone's joint index exists and carries the same
 /// name. Throws InputError naming `path` and the first bone that does not.
 void checkFieldsFor(const BakedFields& fields, const Rig& rig, const std::string& path);

@@ -48,10 +48,12 @@ class VolumeGuard {
   std::vector<int> component_;                      // per welded vertex: closed component or -1
   std::vector<std::vector<glm::uvec3>> triangles_;  // per closed component: welded triangles
   std::vector<double> restVolume_;                  // per closed component
-  // Per closed component: its target (V0, or the lesser of V0 and the base's volume) minus
-  // its volume at `positions`. Checks the sizes.
-  std::vector<double> deficits(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
-                               const std::vector<glm::dvec3>& positions, bool againstBase) const;
+  // Throws std::invalid_argument unless every array has one entry per welded vertex.
+  void checkSizes(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                  const std::vector<glm::dvec3>& positions) const;
+  // Per closed component: targets[k] minus its volume at `positions`.
+  std::vector<double> deficits(const std::vector<double>& targets,
+                               const std::vector<glm::dvec3>& positions) const;
   // Per welded vertex, twice the area-weighted normal of the base skin, over the components
   // with a positive deficit (smooth where the correction may have creased the skin).
   std::vector<glm::dvec3> areaNormals(const std::vector<glm::dvec3>& base,
