@@ -45,6 +45,7 @@ add_library(isoskin_core
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp
   implicit/field_composition.cpp
+  implicit/fold_relaxation.cpp
   implicit/global_field.cpp
   implicit/implicit_deformer.cpp
   implicit/intersection_guard.cpp

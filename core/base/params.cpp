@@ -106,6 +106,11 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "volume_bulge_rings", p.correction.volumeBulgeRings, Range<int>{0, 20});
   v("correction", "intersection_guard", p.correction.intersectionGuard);
   v("correction", "intersection_halvings", p.correction.intersectionHalvings, Range<int>{0, 30});
+  v("correction", "fold_relaxation", p.correction.foldRelaxation);
+  v("correction", "fold_span", p.correction.foldSpan, Range<int>{1, 50});
+  v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});
+  v("correction", "fold_iterations", p.correction.foldIterations, Range<int>{0, 100});
+  v("correction", "fold_rounds", p.correction.foldRounds, Range<int>{0, 20});
   v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
   v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
 }

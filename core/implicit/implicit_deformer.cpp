@@ -95,6 +95,7 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   rings_ = meanValueWeights(*mesh, rest, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
   intersectionGuard_ = std::make_unique<IntersectionGuard>(*mesh);
+  foldRelaxation_ = std::make_unique<FoldRelaxation>(rig_, *mesh);
   if (params_.correction.mode == CorrectionMode::Tracking)
     tracker_ = std::make_unique<IsoTracker>(rig_, *this);
 }
@@ -463,6 +464,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     intersectionGuard_->apply(base, unbulged.empty() ? nullptr : &unbulged, held,
                               c.intersectionHalvings, c.mode == CorrectionMode::Stateless,
                               positions_, guarded);
+  if (c.foldRelaxation)
+    foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
+                           positions_, guarded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -152,9 +152,9 @@ class MainWindowTest : public QObject {
     QSignalSpy frames(w.get(), &MainWindow::frameChanged);
     w->play();
     QVERIFY(w->isPlaying());
-    QTest::qWait(400);
+    // Under ASan on a loaded machine a frame can take longer than a fixed wait: wait for them.
+    QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 2, 30000);
     w->pause();
-    QVERIFY(frames.count() >= 2);
     QVERIFY(w->frame() > 0);
   }
 
@@ -226,8 +226,8 @@ class MainWindowTest : public QObject {
     QTimer tick;
     connect(&tick, &QTimer::timeout, [&]() { ++ticks; });
     tick.start(20);
-    QTest::qWait(300);
-    QVERIFY(ticks >= 5);
+    QTRY_VERIFY_WITH_TIMEOUT(ticks >= 5, 10000);
+    QVERIFY(w->isBaking());
     QSignalSpy done(w.get(), &MainWindow::bakeFinished);
     w->cancelBake();
     QVERIFY(done.wait(30000));

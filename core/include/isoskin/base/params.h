@@ -163,6 +163,15 @@ struct CorrectionParams {
   /// (implicit/intersection_guard.h). Both modes.
   bool intersectionGuard = true;
   int intersectionHalvings = 3;
+  /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
+  /// after the intersection guard: in up to fold_rounds rounds, fold_iterations Laplacian steps
+  /// over the folded triangles' vertices and fold_rings rings around them (one more each round),
+  /// kept only as far as they add no crossing. Both modes.
+  bool foldRelaxation = true;
+  int foldSpan = 4;
+  int foldRings = 0;
+  int foldIterations = 1;
+  int foldRounds = 5;
 };
 
 /// Iso-surface tracking (correction.mode = tracking; implicit/iso_tracker.h).

@@ -73,6 +73,7 @@
 #include "isoskin/implicit/correction.h"
 #include "isoskin/implicit/global_field.h"
 #include "isoskin/implicit/intersection_guard.h"
+#include "isoskin/implicit/fold_relaxation.h"
 #include "isoskin/implicit/mean_value_weights.h"
 #include "isoskin/implicit/skin_binding.h"
 #include "isoskin/implicit/volume_guard.h"
@@ -147,6 +148,7 @@ class ImplicitDeformer : public Deformer {
   OneRingWeights rings_;                      // welded one-rings, mean-value weights at rest
   std::unique_ptr<VolumeGuard> volumeGuard_;  // rest volumes of the closed pieces
   std::unique_ptr<IntersectionGuard> intersectionGuard_;  // the welded triangles
+  std::unique_ptr<FoldRelaxation> foldRelaxation_;        // the same, and the rest crossings
   std::vector<glm::vec3> base_;                           // per file vertex, last frame
   std::vector<Correction> corrections_;                   // per file vertex, last frame
   std::vector<glm::dvec3> positions_, scratch_;           // per welded vertex

@@ -1,0 +1,207 @@
+#include "isoskin/implicit/fold_relaxation.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "isoskin/skinning/skinning.h"
+
+namespace isoskin {
+
+FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
+    : rig_(rig),
+      representative_(mesh.representative),
+      triangles_(mesh.triangles),
+      component_(mesh.triangleComponent),
+      neighbours_(mesh.neighbours),
+      restCrossing_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)),
+      bvh_(mesh.positions, mesh.triangles) {
+  restDetail_.resize(mesh.positions.size());
+  for (size_t w = 0; w < restDetail_.size(); ++w) {
+    const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
+    if (b == e) continue;
+    glm::dvec3 mean(0.0);
+    for (uint32_t k = b; k < e; ++k)
+      mean += glm::dvec3(mesh.positions[neighbours_.ids[k]]);
+    restDetail_[w] = glm::vec3(mean / static_cast<double>(e - b) - glm::dvec3(mesh.positions[w]));
+  }
+}
+
+std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>& now,
+                                                const std::vector<bool>& tested) {
+  bvh_.refit(triangleBoxes(now, triangles_));
+  std::vector<TrianglePair> pairs = intersectingTrianglePairs(
+      bvh_, now, triangles_, triangles_,
+      tested.empty() ? std::vector<bool>(triangles_.size(), true) : tested);
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                             [&](const TrianglePair& p) {
+                               return std::binary_search(restCrossing_.begin(),
+                                                         restCrossing_.end(), p);
+                             }),
+              pairs.end());
+  return pairs;
+}
+
+bool FoldRelaxation::near(const TrianglePair& pair, int span) {
+  if (stamp_.size() != neighbours_.vertexCount()) stamp_.assign(neighbours_.vertexCount(), 0);
+  ++stampNow_;
+  const glm::uvec3& a = triangles_[pair.first];
+  const glm::uvec3& b = triangles_[pair.second];
+  std::vector<uint32_t>& front = front_;
+  front.assign({a.x, a.y, a.z});
+  for (const uint32_t w : front)
+    stamp_[w] = stampNow_;
+  for (int ring = 0; ring < span && !front.empty(); ++ring) {
+    std::vector<uint32_t> grown;
+    for (const uint32_t w : front)
+      for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k) {
+        const uint32_t u = neighbours_.ids[k];
+        if (stamp_[u] == stampNow_) continue;
+        if (u == b.x || u == b.y || u == b.z) return true;
+        stamp_[u] = stampNow_;
+        grown.push_back(u);
+      }
+    front.swap(grown);
+  }
+  return false;
+}
+
+size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations, int rounds,
+                             std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed) {
+  const size_t n = positions.size();
+  if (relaxed.size() != n || neighbours_.vertexCount() != n)
+    throw std::invalid_argument("FoldRelaxation::apply: one entry per welded vertex");
+  const std::vector<glm::dvec3> input = positions;
+  std::vector<glm::vec3> now(n);
+  for (size_t w = 0; w < n; ++w)
+    now[w] = glm::vec3(positions[w]);
+  // Every crossing counts for the rule that the smoothing adds none; only folds are smoothed.
+  std::vector<TrianglePair> pairs = crossings(now, {});
+  auto isFold = [&](const TrianglePair& p) { return near(p, span); };
+  const size_t found = static_cast<size_t>(std::count_if(pairs.begin(), pairs.end(), isFold));
+  const std::vector<TrianglePair> initial = pairs;
+  std::vector<float> weight(n), next(n);
+  std::vector<glm::dvec3> before(n), scratch(n), detail;
+  std::vector<bool> frozen(n), tested(triangles_.size());
+  for (int round = 0; round < rounds && !pairs.empty(); ++round) {
+    std::fill(weight.begin(), weight.end(), 0.0f);
+    size_t folded = 0;
+    for (const TrianglePair& p : pairs) {
+      if (!isFold(p)) continue;
+      ++folded;
+      for (const uint32_t t : {p.first, p.second})
+        for (int k = 0; k < 3; ++k)
+          weight[triangles_[t][k]] = 1.0f;
+    }
+    if (folded == 0) break;
+    for (int ring = 0; ring < rings + round; ++ring) {
+      for (size_t w = 0; w < n; ++w) {
+        float m = weight[w];
+        for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
+          m = std::max(m, 0.5f * weight[neighbours_.ids[k]]);
+        next[w] = m;
+      }
+      weight.swap(next);
+    }
+    std::fill(frozen.begin(), frozen.end(), false);
+    before = positions;
+    if (detail.empty()) {
+      std::vector<BlendedTransform> transforms;
+      dqsTransforms(rig_, skinning, transforms);
+      detail.resize(n);
+      for (size_t w = 0; w < n; ++w) {
+        const BlendedTransform& t = transforms[representative_[w]];
+        const glm::vec3 d = t.rigid ? restDetail_[w] : t.scaleShear * restDetail_[w];
+        detail[w] = glm::dvec3(t.rotation * d);
+      }
+    }
+    for (int it = 0; it < (iterations << round); ++it) {
+      for (size_t w = 0; w < n; ++w) {
+        const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
+        scratch[w] = positions[w];
+        if (weight[w] == 0.0f || b == e) continue;
+        glm::dvec3 mean(0.0);
+        for (uint32_t k = b; k < e; ++k)
+          mean += positions[neighbours_.ids[k]];
+        mean /= static_cast<double>(e - b);
+        scratch[w] += 0.5 * static_cast<double>(weight[w]) * (mean - positions[w] - detail[w]);
+      }
+      positions.swap(scratch);
+    }
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const glm::uvec3& tri = triangles_[t];
+      tested[t] = weight[tri.x] > 0.0f || weight[tri.y] > 0.0f || weight[tri.z] > 0.0f;
+    }
+    // What the smoothing made cross goes back, and stays back, until nothing new crosses.
+    for (;;) {
+      for (size_t w = 0; w < n; ++w)
+        now[w] = glm::vec3(positions[w]);
+      std::vector<TrianglePair> after = crossings(now, tested);
+      bool restored = false;
+      for (const TrianglePair& p : after) {
+        if (std::binary_search(pairs.begin(), pairs.end(), p)) continue;
+        for (const uint32_t t : {p.first, p.second})
+          for (int k = 0; k < 3; ++k) {
+            const uint32_t w = triangles_[t][k];
+            if (frozen[w] || positions[w] == before[w]) continue;
+            positions[w] = before[w];
+            frozen[w] = true;
+            restored = true;
+          }
+      }
+      if (!restored) {
+        pairs = crossings(now, {});
+        break;
+      }
+    }
+  }
+  // A piece of smoothing is kept only where it took every fold of it apart: a fold too deep to
+  // come apart (a leg folded under a lying horse) would only lose volume to it.
+  std::vector<int> cluster(n, -1);
+  int clusters = 0;
+  for (size_t seed = 0; seed < n; ++seed) {
+    if (cluster[seed] >= 0 || positions[seed] == input[seed]) continue;
+    std::vector<uint32_t> stack{static_cast<uint32_t>(seed)};
+    cluster[seed] = clusters;
+    while (!stack.empty()) {
+      const uint32_t w = stack.back();
+      stack.pop_back();
+      for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k) {
+        const uint32_t u = neighbours_.ids[k];
+        if (cluster[u] < 0 && positions[u] != input[u]) {
+          cluster[u] = clusters;
+          stack.push_back(u);
+        }
+      }
+    }
+    ++clusters;
+  }
+  std::vector<bool> undo(static_cast<size_t>(clusters), false);
+  auto touch = [&](const TrianglePair& p, auto&& f) {
+    for (const uint32_t t : {p.first, p.second})
+      for (int k = 0; k < 3; ++k)
+        if (cluster[triangles_[t][k]] >= 0) f(static_cast<size_t>(cluster[triangles_[t][k]]));
+  };
+  for (const TrianglePair& p : pairs)
+    if (isFold(p)) touch(p, [&](size_t c) { undo[c] = true; });
+  for (;;) {
+    bool any = false;
+    for (size_t w = 0; w < n; ++w)
+      if (cluster[w] >= 0 && undo[static_cast<size_t>(cluster[w])]) {
+        positions[w] = input[w];
+        cluster[w] = -1;
+        any = true;
+      }
+    if (!any) break;
+    // Taking a piece back can cross it with a piece kept: that one goes back too.
+    for (size_t w = 0; w < n; ++w)
+      now[w] = glm::vec3(positions[w]);
+    for (const TrianglePair& p : crossings(now, {}))
+      if (!std::binary_search(initial.begin(), initial.end(), p))
+        touch(p, [&](size_t c) { undo[c] = true; });
+  }
+  for (size_t w = 0; w < n; ++w)
+    if (positions[w] != input[w]) relaxed[w] = true;
+  return found;
+}
+
+}  // namespace isoskin

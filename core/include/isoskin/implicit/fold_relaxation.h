@@ -1,0 +1,61 @@
+#pragma once
+// Skin that folds through itself is smoothed out of the fold (DESIGN.md "Do no harm"). Where a
+// joint bends far, the base skinning folds a sheet of skin into itself (the back of a shoulder
+// when the arm swings back, the inside of a knee) and the fields cannot undo it: the vertices
+// lie deep inside their own bones' fields, where the gradient is flat and the march runs out of
+// steps, and whatever it moves the intersection guard takes back. Delta Mush has no such fold,
+// because it smooths. This stage smooths only where a piece of skin crosses itself, and keeps
+// each smoothing only as far as it adds no crossing.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/quality/triangle_bvh.h"
+#include "isoskin/rig/rest_mesh.h"
+#include "isoskin/rig/rig.h"
+
+namespace isoskin {
+
+class FoldRelaxation {
+ public:
+  /// Keeps the welded triangles of `mesh`, their components, the one-rings, a box tree at rest
+  /// and the pairs that already cross at rest (those are the model's, never a fold).
+  FoldRelaxation(const Rig& rig, const RestMesh& mesh);
+
+  /// One entry per welded vertex in `positions` and `relaxed` (posed, model frame). A fold is a
+  /// pair of triangles of one welded component that share no welded vertex, intersect at
+  /// `positions` (trianglesIntersect on float positions, as the quality metrics test) and did
+  /// not at rest. In up to `rounds` rounds, while folds are left: the vertices of the folded
+  /// triangles get weight 1, spread `rings` rings out at half per ring (round k: rings + k), and
+  /// `iterations` Jacobi steps of p += w/2 (mean of the one-ring - p) smooth them; then every
+  /// vertex of a pair the smoothing made cross (one that did not cross before it) goes back to
+  /// where the round found it and stays, until no such pair is left. So the folds after are a
+  /// subset of the folds before. Sets relaxed[w] for the vertices it moved; returns the number
+  /// of folds it found at the start.
+  size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations, int rounds, std::vector<glm::dvec3>& positions,
+               std::vector<bool>& relaxed);
+
+ private:
+  /// The pairs that cross at `now` and not at rest, among those with a `tested` triangle (every
+  /// triangle when `tested` is empty), sorted, with the tree refitted to `now`.
+  std::vector<TrianglePair> crossings(const std::vector<glm::vec3>& now,
+                                  const std::vector<bool>& tested);
+
+  const Rig& rig_;
+  std::vector<uint32_t> representative_;    // per welded vertex, its first file vertex
+  std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
+  /// Whether a corner of the pair's second triangle is within `span` edges of the first's.
+  bool near(const TrianglePair& pair, int span);
+
+  std::vector<uint32_t> stamp_, front_;  // scratch of near()
+  uint32_t stampNow_ = 0;
+  std::vector<glm::uvec3> triangles_;       // welded ids
+  std::vector<uint32_t> component_;         // per triangle
+  VertexRows neighbours_;                   // welded one-rings
+  std::vector<TrianglePair> restCrossing_;  // sorted
+  TriangleBvh bvh_;
+};
+
+}  // namespace isoskin
