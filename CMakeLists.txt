@@ -16,7 +16,7 @@ option(ISOSKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(ISOSKIN_BUILD_GUI "Build the Qt rig inspector (isoskin) and its QtTest tests" ON)
 # The real-characters quality table as tests (label quality, tests/quality): off by default
 # until the implicit method meets every target there (the default run must stay green).
-option(ISOSKIN_QUALITY_TESTS "Register the quality-table tests (label quality)" OFF)
+option(ISOSKIN_QUALITY_TESTS "Register the quality-table tests (label quality)" ON)
 option(ISOSKIN_FUZZ "Build the libFuzzer harnesses (fuzz/; clang only)" OFF)
 set(ISOSKIN_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/data/models"
     CACHE PATH "Folder of the shared rigged test models (tests skip when it is absent)")

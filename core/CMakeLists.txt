@@ -42,6 +42,7 @@ add_library(isoskin_core
   fields/iso_surface.cpp
   fields/poisson_subset.cpp
   fields/rest_fit.cpp
+  implicit/contact_smoothing.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp
   implicit/field_composition.cpp

@@ -109,6 +109,7 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
     s.meanConfidence += c.confidence;
     s.partlyTrusted += c.confidence < 1.0f ? 1 : 0;
     s.guarded += c.guarded ? 1 : 0;
+    s.unfolded += c.unfolded ? 1 : 0;
   }
   const double n = double(corrections.size());
   s.meanMagnitude /= n;
@@ -145,8 +146,8 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
   out += line;
   std::snprintf(line, sizeof line,
                 "confidence: mean %.3f, below 1 at %zu vertices; taken back where skin crossed "
-                "skin: %zu vertices\n",
-                s.meanConfidence, s.partlyTrusted, s.guarded);
+                "skin: %zu vertices; smoothed out of a fold: %zu vertices\n",
+                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded);
   out += line;
   if (top == 0) return out;
   std::vector<size_t> order(frame.corrections.size());
@@ -200,18 +201,18 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   AtomicFile file(path);
   std::ostream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
-         "magnitude,relative,iterations,stop,residual,confidence,guarded\n";
+         "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded\n";
   char row[512];
   for (size_t v = 0; v < frame.corrections.size(); ++v) {
     const Correction& c = frame.corrections[v];
     const glm::vec3 b = frame.base[v], f = b + c.displacement;
     std::snprintf(row, sizeof row,
                   "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%."
-                  "9g,%.9g,%d\n",
+                  "9g,%.9g,%d,%d\n",
                   v, rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z,
                   f.x, f.y, f.z, c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude,
                   c.magnitude / diagonal, int(c.iterations), stopReasonName(c.stop), c.residual,
-                  c.confidence, int(c.guarded));
+                  c.confidence, int(c.guarded), int(c.unfolded));
     out << row;
   }
   file.commit();
@@ -234,7 +235,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                   {"max_iterations", s.maxIterations},
                   {"mean_confidence", s.meanConfidence},
                   {"partly_trusted", s.partlyTrusted},
-                  {"guarded", s.guarded}};
+                  {"guarded", s.guarded},
+                  {"unfolded", s.unfolded}};
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r < kStopReasonCount; ++r)
     stops[stopReasonName(StopReason(r))] = s.stops[size_t(r)];
@@ -256,7 +258,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                     {"stop", stopReasonName(c.stop)},
                     {"residual", c.residual},
                     {"confidence", c.confidence},
-                    {"guarded", c.guarded}});
+                    {"guarded", c.guarded},
+                    {"unfolded", c.unfolded}});
   }
   j["vertices"] = std::move(rows);
   return j;

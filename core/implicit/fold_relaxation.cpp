@@ -27,15 +27,15 @@ FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
 }
 
 std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>& now,
-                                                const std::vector<bool>& tested) {
+                                                    const std::vector<bool>& tested) {
   bvh_.refit(triangleBoxes(now, triangles_));
   std::vector<TrianglePair> pairs = intersectingTrianglePairs(
       bvh_, now, triangles_, triangles_,
       tested.empty() ? std::vector<bool>(triangles_.size(), true) : tested);
   pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
                              [&](const TrianglePair& p) {
-                               return std::binary_search(restCrossing_.begin(),
-                                                         restCrossing_.end(), p);
+                               return std::binary_search(restCrossing_.begin(), restCrossing_.end(),
+                                                         p);
                              }),
               pairs.end());
   return pairs;
@@ -65,8 +65,9 @@ bool FoldRelaxation::near(const TrianglePair& pair, int span) {
   return false;
 }
 
-size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations, int rounds,
-                             std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed) {
+size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings,
+                             int iterations, int rounds, std::vector<glm::dvec3>& positions,
+                             std::vector<bool>& relaxed) {
   const size_t n = positions.size();
   if (relaxed.size() != n || neighbours_.vertexCount() != n)
     throw std::invalid_argument("FoldRelaxation::apply: one entry per welded vertex");

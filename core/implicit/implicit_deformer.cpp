@@ -5,10 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
-#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
+#include "deformer_state.h"
+#include "for_each_welded.h"
 #include "isoskin/base/error.h"
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
@@ -17,29 +17,6 @@
 
 namespace isoskin {
 namespace {
-
-constexpr size_t kGrain = 256;
-
-template <class Body>
-void forEachWelded(size_t n, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t w = r.begin(); w != r.end(); ++w)
-                        body(w);
-                    });
-}
-
-/// The same with per-thread state: body(w, local), local = threads.local() fetched once per
-/// block.
-template <class Threads, class Body>
-void forEachWelded(size_t n, Threads& threads, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      auto& local = threads.local();
-                      for (size_t w = r.begin(); w != r.end(); ++w)
-                        body(w, local);
-                    });
-}
 
 bool sticky(StopReason s) {
   return s == StopReason::Contact || s == StopReason::FlatGradient ||
@@ -58,19 +35,6 @@ struct ImplicitDeformer::Threads {
           return Local{GlobalField::Evaluator(field), {}};
         }) {}
   tbb::enumerable_thread_specific<Local> local;
-};
-
-/// One welded vertex during a frame.
-struct ImplicitDeformer::State {
-  double f = 0.0;            // global field at the current position (when `cached`)
-  glm::dvec3 grad{0.0};      // its gradient, posed
-  glm::dvec3 prevGrad{0.0};  // gradient at the previous march step
-  bool hasPrev = false;
-  bool cached = false;
-  bool active = true;  // marching has not stopped for good this frame
-  StopReason stop = StopReason::Converged;
-  uint16_t iterations = 0;
-  int16_t contactBone = -1;  // with stop == Contact: the other bone
 };
 
 ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
@@ -359,55 +323,6 @@ void ImplicitDeformer::relax(std::vector<State>& state) {
   positions_.swap(scratch_);
 }
 
-void ImplicitDeformer::smoothContacts(std::vector<State>& state) {
-  const CorrectionParams& c = params_.correction;
-  const OneRingWeights& rw = rings_;
-  const size_t n = state.size();
-  bool any = false;
-  std::vector<float> weight(n), next(n);
-  for (size_t w = 0; w < n; ++w) {
-    weight[w] = state[w].stop == StopReason::Contact ? 1.0f : 0.0f;
-    any = any || weight[w] > 0.0f;
-  }
-  if (!any || c.smoothingIterations == 0) return;
-  // Diffuse the weights: each ring away from the contact gets half its neighbour's weight.
-  for (int ring = 0; ring < c.smoothingRings; ++ring) {
-    forEachWelded(n, [&](size_t w) {
-      float m = weight[w];
-      for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
-        m = std::max(m, 0.5f * weight[rw.ids[k]]);
-      next[w] = m;
-    });
-    weight.swap(next);
-  }
-  scratch_.resize(n);
-  for (int it = 0; it < c.smoothingIterations; ++it) {
-    forEachWelded(n, [&](size_t w) {
-      const glm::dvec3 p = positions_[w];
-      const uint32_t b = rw.offsets[w], e = rw.offsets[w + 1];
-      if (weight[w] == 0.0f || b == e) {
-        scratch_[w] = p;
-        return;
-      }
-      glm::dvec3 mean(0.0);
-      for (uint32_t k = b; k < e; ++k)
-        mean += positions_[rw.ids[k]];
-      mean /= static_cast<double>(e - b);
-      scratch_[w] = p + 0.5 * static_cast<double>(weight[w]) * (mean - p);
-    });
-    positions_.swap(scratch_);
-  }
-  // The smoothing shrinks what it moves; the vertices around the contact that had converged
-  // march back to their iso value (a plain Laplacian alone lost 5% of the Fox's volume).
-  for (size_t w = 0; w < n; ++w) {
-    if (weight[w] == 0.0f) continue;
-    State& s = state[w];
-    s.cached = false;
-    if (s.stop == StopReason::Converged) s.active = true;
-  }
-  march(state, c.rounds - 1, nullptr);
-}
-
 void ImplicitDeformer::deformSkinning(const std::vector<glm::mat4>& skinning,
                                       std::vector<glm::vec3>& out) {
   std::vector<glm::vec3> base;
@@ -453,7 +368,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   const std::vector<glm::dvec3> marched = positions_;
   smoothDisplacements(neighbours_, base, binding_.confidence, held, c.displacementSmoothing,
                       positions_);
-  std::vector<bool> guarded(n);
+  std::vector<bool> guarded(n), unfolded(n);
   std::vector<glm::dvec3> unbulged;  // the bulge is what skin crossing skin gives back first
   if (c.volumeGuard && c.mode == CorrectionMode::Stateless) {
     volumeGuard_->apply(base, held, positions_);
@@ -466,7 +381,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
                               positions_, guarded);
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
-                           positions_, guarded);
+                           positions_, unfolded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 
@@ -496,6 +411,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.confidence = binding_.confidence[w];
     r.contactBone = contacts_[w];
     r.guarded = guarded[w];
+    r.unfolded = unfolded[w];
   }
 }
 

@@ -1,7 +1,7 @@
 # The real-characters quality table as tests (label `quality`): one test per clip, asserting
 # the implicit method's targets against LBS, DQS and Delta Mush (quality_table.py says which).
-# Registered with -DISOSKIN_QUALITY_TESTS=ON (they fail while a target is missed, so the default
-# run leaves them out); then `ctest --preset release -L quality`. To print the whole table:
+# Registered by default (-DISOSKIN_QUALITY_TESTS=OFF leaves them out); `ctest --preset dev -L
+# quality` runs them alone. To print the whole table:
 # `python3 tests/quality/quality_table.py build/release/app/isoskin-cli MODELS_DIR --jobs 2`.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep

@@ -29,6 +29,7 @@ add_executable(isoskin_unit_tests
   fields/rest_fit_test.cpp
   implicit/correction_report_test.cpp
   implicit/displacement_smoothing_test.cpp
+  implicit/fold_relaxation_test.cpp
   implicit/intersection_guard_test.cpp
   implicit/volume_guard_test.cpp
   implicit/field_composition_test.cpp

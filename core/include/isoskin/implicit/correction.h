@@ -55,6 +55,9 @@ struct Correction {
   /// The intersection guard (intersection_guard.h) took back part or all of the correction
   /// here: with it, the skin crossed skin that the base skinning kept apart.
   bool guarded = false;
+  /// The fold relaxation (fold_relaxation.h) smoothed the skin here out of a fold where it
+  /// crossed itself.
+  bool unfolded = false;
 };
 
 }  // namespace isoskin

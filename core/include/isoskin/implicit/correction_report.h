@@ -38,6 +38,7 @@ struct CorrectionSummary {
   double meanConfidence = 0.0;                   ///< mean Correction::confidence
   size_t partlyTrusted = 0;                      ///< vertices with confidence below 1
   size_t guarded = 0;                            ///< vertices with Correction::guarded
+  size_t unfolded = 0;                           ///< vertices with Correction::unfolded
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.

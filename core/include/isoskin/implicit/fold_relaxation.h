@@ -34,18 +34,18 @@ class FoldRelaxation {
   /// where the round found it and stays, until no such pair is left. So the folds after are a
   /// subset of the folds before. Sets relaxed[w] for the vertices it moved; returns the number
   /// of folds it found at the start.
-  size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations, int rounds, std::vector<glm::dvec3>& positions,
-               std::vector<bool>& relaxed);
+  size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
+               int rounds, std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed);
 
  private:
   /// The pairs that cross at `now` and not at rest, among those with a `tested` triangle (every
   /// triangle when `tested` is empty), sorted, with the tree refitted to `now`.
   std::vector<TrianglePair> crossings(const std::vector<glm::vec3>& now,
-                                  const std::vector<bool>& tested);
+                                      const std::vector<bool>& tested);
 
   const Rig& rig_;
-  std::vector<uint32_t> representative_;    // per welded vertex, its first file vertex
-  std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
+  std::vector<uint32_t> representative_;  // per welded vertex, its first file vertex
+  std::vector<glm::vec3> restDetail_;     // per welded vertex: one-ring mean - itself, at rest
   /// Whether a corner of the pair's second triangle is within `span` edges of the first's.
   bool near(const TrianglePair& pair, int span);
 

@@ -6,7 +6,8 @@
 // with those and with every other bone's field, with tangential relaxation between the rounds
 // of the march, a smoothing of the contact regions, and at the end the displacement from the
 // base scaled by the vertex's confidence and smoothed (displacement_smoothing.h), the volume
-// kept (volume_guard.h) and skin kept from crossing skin (intersection_guard.h).
+// kept (volume_guard.h), skin kept from crossing skin (intersection_guard.h) and folds of the
+// skin through itself smoothed apart (fold_relaxation.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
@@ -43,7 +44,11 @@
 //  - last, where the correction made skin cross skin that the base skinning kept apart, it is
 //    taken back on those vertices, halved and then undone (intersection_guard.h): a bulge
 //    first, then the correction. Stateless, nothing crosses that the base does not cross; in
-//    tracking mode (whose start is the last frame, not a skinning) the guard adds no crossing.
+//    tracking mode (whose start is the last frame, not a skinning) the guard adds no crossing;
+//  - then where a piece of skin still crosses itself within fold_span rings (the base skinning's
+//    own folds, which the fields cannot undo: the vertices sit deep in their own fields, where
+//    the gradient is flat), the fold is smoothed toward the rest shape's one-rings, kept only
+//    where every fold of a piece came apart and never adding a crossing (fold_relaxation.h).
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
 // deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
@@ -71,9 +76,9 @@
 #include "isoskin/base/progress.h"
 #include "isoskin/fields/bone_field.h"
 #include "isoskin/implicit/correction.h"
+#include "isoskin/implicit/fold_relaxation.h"
 #include "isoskin/implicit/global_field.h"
 #include "isoskin/implicit/intersection_guard.h"
-#include "isoskin/implicit/fold_relaxation.h"
 #include "isoskin/implicit/mean_value_weights.h"
 #include "isoskin/implicit/skin_binding.h"
 #include "isoskin/implicit/volume_guard.h"
