@@ -150,7 +150,14 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
           }
       }
       if (!restored) {
-        pairs = crossings(now, {});
+        // The pairs of untested triangles did not move: only the tested ones are new.
+        std::vector<TrianglePair> kept;
+        for (const TrianglePair& p : pairs)
+          if (!tested[p.first] && !tested[p.second]) kept.push_back(p);
+        kept.insert(kept.end(), after.begin(), after.end());
+        std::sort(kept.begin(), kept.end());
+        kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+        pairs.swap(kept);
         break;
       }
     }
@@ -184,19 +191,27 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
   };
   for (const TrianglePair& p : pairs)
     if (isFold(p)) touch(p, [&](size_t c) { undo[c] = true; });
+  std::vector<bool> reverted(n);
   for (;;) {
     bool any = false;
+    std::fill(reverted.begin(), reverted.end(), false);
     for (size_t w = 0; w < n; ++w)
       if (cluster[w] >= 0 && undo[static_cast<size_t>(cluster[w])]) {
         positions[w] = input[w];
         cluster[w] = -1;
+        reverted[w] = true;
         any = true;
       }
     if (!any) break;
-    // Taking a piece back can cross it with a piece kept: that one goes back too.
+    // Taking a piece back can cross it with a piece kept: that one goes back too. (Before, the
+    // crossings were among the initial ones; a new one has a triangle that went back.)
     for (size_t w = 0; w < n; ++w)
       now[w] = glm::vec3(positions[w]);
-    for (const TrianglePair& p : crossings(now, {}))
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const glm::uvec3& tri = triangles_[t];
+      tested[t] = reverted[tri.x] || reverted[tri.y] || reverted[tri.z];
+    }
+    for (const TrianglePair& p : crossings(now, tested))
       if (!std::binary_search(initial.begin(), initial.end(), p))
         touch(p, [&](size_t c) { undo[c] = true; });
   }
