@@ -11,7 +11,6 @@ FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
     : rig_(rig),
       representative_(mesh.representative),
       triangles_(mesh.triangles),
-      component_(mesh.triangleComponent),
       neighbours_(mesh.neighbours),
       restCrossing_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)),
       bvh_(mesh.positions, mesh.triangles) {

@@ -24,16 +24,21 @@ class FoldRelaxation {
   /// and the pairs that already cross at rest (those are the model's, never a fold).
   FoldRelaxation(const Rig& rig, const RestMesh& mesh);
 
-  /// One entry per welded vertex in `positions` and `relaxed` (posed, model frame). A fold is a
-  /// pair of triangles of one welded component that share no welded vertex, intersect at
+  /// One entry per welded vertex in `positions` and `relaxed` (posed, model frame); one
+  /// skinning matrix per joint (pose.h). A fold is a pair of triangles that share no welded
+  /// vertex, lie within `span` edges of each other on the mesh (so of one piece), intersect at
   /// `positions` (trianglesIntersect on float positions, as the quality metrics test) and did
   /// not at rest. In up to `rounds` rounds, while folds are left: the vertices of the folded
-  /// triangles get weight 1, spread `rings` rings out at half per ring (round k: rings + k), and
-  /// `iterations` Jacobi steps of p += w/2 (mean of the one-ring - p) smooth them; then every
-  /// vertex of a pair the smoothing made cross (one that did not cross before it) goes back to
-  /// where the round found it and stays, until no such pair is left. So the folds after are a
-  /// subset of the folds before. Sets relaxed[w] for the vertices it moved; returns the number
-  /// of folds it found at the start.
+  /// triangles get weight w = 1, spread `rings` rings out at half per ring (round k: rings + k),
+  /// and iterations x 2^k Jacobi steps of p += w/2 (mean of the one-ring - p - R d) smooth them,
+  /// d the vertex's rest one-ring mean minus itself and R its DQS transform's linear part (so
+  /// the fixed point is the rest shape moved rigidly, and a limb does not shrink); then every
+  /// vertex of a pair the smoothing made cross (any pair, folds or not, that did not cross
+  /// before it) goes back to where the round found it and stays, until no such pair is left.
+  /// Last, each connected piece of moved vertices in which a fold is left goes back to
+  /// `positions` as given (and any piece that this makes cross, too). So the crossings after are
+  /// a subset of those before. Sets relaxed[w] for the vertices it moved; returns the number of
+  /// folds it found at the start. Throws std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
                int rounds, std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed);
 
@@ -52,7 +57,6 @@ class FoldRelaxation {
   std::vector<uint32_t> stamp_, front_;  // scratch of near()
   uint32_t stampNow_ = 0;
   std::vector<glm::uvec3> triangles_;       // welded ids
-  std::vector<uint32_t> component_;         // per triangle
   VertexRows neighbours_;                   // welded one-rings
   std::vector<TrianglePair> restCrossing_;  // sorted
   TriangleBvh bvh_;
