@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "isoskin/skinning/skinning.h"
+#include "solve_monotone.h"
 
 namespace isoskin {
 
@@ -214,9 +215,102 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       if (!std::binary_search(initial.begin(), initial.end(), p))
         touch(p, [&](size_t c) { undo[c] = true; });
   }
+  keepVolume(input, cluster, positions);
   for (size_t w = 0; w < n; ++w)
     if (positions[w] != input[w]) relaxed[w] = true;
   return found;
+}
+
+void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
+                                const std::vector<int>& cluster,
+                                std::vector<glm::dvec3>& positions) {
+  const size_t n = positions.size();
+  const int clusters = cluster.empty() ? 0 : *std::max_element(cluster.begin(), cluster.end()) + 1;
+  if (clusters <= 0) return;
+  // A triangle's moved corners are one-ring neighbours, so of one piece; every triangle around
+  // a moved vertex is in its piece's list.
+  std::vector<std::vector<uint32_t>> pieceTriangles(static_cast<size_t>(clusters));
+  for (size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (cluster[triangles_[t][k]] >= 0) {
+        pieceTriangles[static_cast<size_t>(cluster[triangles_[t][k]])].push_back(
+            static_cast<uint32_t>(t));
+        break;
+      }
+  // The piece and its input share their border, so the difference of their shares of the
+  // enclosed volume (divergence theorem) is the volume between them.
+  auto sixVolume = [&](const std::vector<uint32_t>& tris, const std::vector<glm::dvec3>& p) {
+    double six = 0.0;
+    for (const uint32_t t : tris) {
+      const glm::uvec3& c = triangles_[t];
+      six += glm::dot(p[c.x], glm::cross(p[c.y], p[c.z]));
+    }
+    return six;
+  };
+  const std::vector<glm::dvec3> relaxed = positions;
+  // Along the smoothed skin's normal, as far as the smoothing moved the vertex: the volume goes
+  // back where it was taken, and nothing moves at the piece's border.
+  std::vector<glm::dvec3> move(n, glm::dvec3(0.0));
+  for (const std::vector<uint32_t>& tris : pieceTriangles)
+    for (const uint32_t t : tris) {
+      const glm::uvec3& c = triangles_[t];
+      const glm::dvec3 a = glm::cross(relaxed[c.y] - relaxed[c.x], relaxed[c.z] - relaxed[c.x]);
+      for (int k = 0; k < 3; ++k)
+        move[c[k]] += a;
+    }
+  for (size_t w = 0; w < n; ++w) {
+    const double len = glm::length(move[w]);
+    move[w] = cluster[w] < 0 || len == 0.0 ? glm::dvec3(0.0)
+                                           : move[w] * (glm::length(relaxed[w] - input[w]) / len);
+  }
+  std::vector<bool> tested(triangles_.size(), false);
+  for (const std::vector<uint32_t>& tris : pieceTriangles)
+    for (const uint32_t t : tris)
+      tested[t] = true;
+  std::vector<glm::vec3> now(relaxed.begin(), relaxed.end());
+  const std::vector<TrianglePair> kept = crossings(now, tested);  // a subset of the initial ones
+  // A vertex of a pair that the volume step makes cross (and the relaxed skin did not) stays
+  // relaxed, and its piece finds its step again without it, until nothing new crosses.
+  std::vector<bool> pending(pieceTriangles.size(), true);
+  for (;;) {
+    for (size_t c = 0; c < pieceTriangles.size(); ++c) {
+      if (!pending[c]) continue;
+      const std::vector<uint32_t>& tris = pieceTriangles[c];
+      auto sixAt = [&](double s) {
+        for (const uint32_t t : tris)
+          for (int k = 0; k < 3; ++k) {
+            const uint32_t w = triangles_[t][k];
+            positions[w] = relaxed[w] + s * move[w];
+          }
+        return sixVolume(tris, positions);
+      };
+      const double goal = sixVolume(tris, input), start = sixVolume(tris, relaxed);
+      // Out when the smoothing took volume, in when it gave some, at most by its own moves.
+      const double end = start < goal ? 1.0 : -1.0;
+      solveMonotone(sixAt, 0.0, start, end, sixAt(end), goal);
+    }
+    for (size_t w = 0; w < n; ++w)
+      now[w] = glm::vec3(positions[w]);
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const glm::uvec3& c = triangles_[t];
+      tested[t] = positions[c.x] != relaxed[c.x] || positions[c.y] != relaxed[c.y] ||
+                  positions[c.z] != relaxed[c.z];
+    }
+    std::fill(pending.begin(), pending.end(), false);
+    bool any = false;
+    for (const TrianglePair& p : crossings(now, tested)) {
+      if (std::binary_search(kept.begin(), kept.end(), p)) continue;
+      for (const uint32_t t : {p.first, p.second})
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t w = triangles_[t][k];
+          if (cluster[w] < 0 || move[w] == glm::dvec3(0.0)) continue;
+          move[w] = glm::dvec3(0.0);
+          positions[w] = relaxed[w];
+          pending[static_cast<size_t>(cluster[w])] = any = true;
+        }
+    }
+    if (!any) break;
+  }
 }
 
 }  // namespace isoskin

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "solve_monotone.h"
+
 namespace isoskin {
 namespace {
 
@@ -67,22 +69,7 @@ void VolumeGuard::moveTowards(size_t k, double target, const std::vector<glm::dv
         positions[v] = start[v] + t * move[v];
     return volumeOf(tris, positions);
   };
-  double lo = 0.0, vlo = volumeOf(tris, start), hi = 1.0, vhi = volumeAt(1.0);
-  if (vlo >= target || vhi <= target) return;  // nothing to do, or all of it (at t = 1)
-  double t = 0.0;
-  for (int step = 0; step < 20; ++step) {  // regula falsi
-    t = lo + (target - vlo) * (hi - lo) / (vhi - vlo);
-    const double vt = volumeAt(t);
-    if (std::abs(vt - target) <= 1e-9 * std::abs(target)) break;
-    if (vt < target) {
-      lo = t;
-      vlo = vt;
-    } else {
-      hi = t;
-      vhi = vt;
-    }
-  }
-  volumeAt(t);
+  solveMonotone(volumeAt, 0.0, volumeOf(tris, start), 1.0, volumeAt(1.0), target);
 }
 
 void VolumeGuard::checkSizes(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,

@@ -2,10 +2,12 @@
 """The real-characters quality table (issue: implicit skinning that beats LBS, DQS and Delta Mush).
 
 For each clip, `isoskin-cli compare --json` with default parameters gives, per method (LBS, DQS,
-Delta Mush, implicit): mean new self-intersecting triangle pairs per frame, volume error (the mean over
-frames of |V/V0 - 1|, V the volume of the closed components), mean and max edge distortion. The targets for implicit:
+Delta Mush, implicit): mean new self-intersecting triangle pairs per frame, volume error, mean and
+max edge distortion. The volume error is read two ways, V the volume of the closed components: the
+mean over frames of |V/V0 - 1|, and (in brackets) |mean over frames of V/V0 - 1|. The targets for
+implicit:
   si     mean self-intersections strictly the fewest of the four (or 0);
-  vol    volume error at most DQS's + 0.5 points;
+  vol    volume error at most DQS's + 0.5 points, in both readings;
   emax   max edge distortion at most 1.25 x the larger of LBS's and DQS's;
   emean  mean edge distortion at most DQS's + 0.01.
 
@@ -60,8 +62,8 @@ def misses(m):
     out = []
     if si["implicit"] > 0 and si["implicit"] >= min(si[k] for k in METHODS if k != "implicit"):
         out.append("si")
-    vi, vd = m["implicit"]["mean_volume_error"], m["dqs"]["mean_volume_error"]
-    if vi is not None and vd is not None and vi > vd + 0.005:
+    if any(vi is not None and vd is not None and vi > vd + 0.005
+           for vi, vd in zip(volume_errors(m["implicit"]), volume_errors(m["dqs"]))):
         out.append("vol")
     if m["implicit"]["max_edge_distortion"] > 1.25 * max(m["lbs"]["max_edge_distortion"],
                                                          m["dqs"]["max_edge_distortion"]):
@@ -71,9 +73,15 @@ def misses(m):
     return out
 
 
+def volume_errors(x):
+    """The mean of |V/V0 - 1| and |mean V/V0 - 1| (None without a closed component)."""
+    r = x["mean_volume_ratio"]
+    return x["mean_volume_error"], None if r is None else abs(r - 1)
+
+
 def cell(x):
-    v = x["mean_volume_error"]
-    vol = "n/a" if v is None else f"{100 * v:.2f}%"
+    v, r = volume_errors(x)
+    vol = "n/a" if v is None else f"{100 * v:.2f}% ({100 * r:.2f}%)"
     return (f"{x['mean_self_intersections']:.1f} / {vol} / {x['mean_edge_distortion']:.3f} / "
             f"{x['max_edge_distortion']:.2f}")
 
@@ -91,7 +99,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--params")
     a = ap.parse_args()
-    header = ("cells: mean new self-intersecting pairs per frame / volume error / "
+    header = ("cells: mean new self-intersecting pairs per frame / volume error "
+              "(|mean V/V0 - 1|) / "
               "mean edge distortion / max edge distortion\n\n"
               "| clip | LBS | DQS | Delta Mush | implicit | misses |\n"
               "|---|---|---|---|---|---|")

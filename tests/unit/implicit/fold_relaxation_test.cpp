@@ -71,6 +71,15 @@ size_t crossingPairs(const RestMesh& mesh, const std::vector<glm::dvec3>& p) {
   return intersectingTrianglePairs(f, mesh.triangles, mesh.triangles).size();
 }
 
+// Six times the signed volume under the triangles (divergence theorem): between two skins that
+// share their border, the difference is the volume between them.
+double sixVolume(const RestMesh& mesh, const std::vector<glm::dvec3>& p) {
+  double six = 0.0;
+  for (const glm::uvec3& c : mesh.triangles)
+    six += glm::dot(p[c.x], glm::cross(p[c.y], p[c.z]));
+  return six;
+}
+
 struct Relaxed {
   size_t folds = 0;
   std::vector<glm::dvec3> positions;
@@ -119,6 +128,10 @@ TEST(FoldRelaxation, SmoothsAFoldApartTowardTheRestShapeAndLeavesTheRestAlone) {
   }
   EXPECT_FALSE(r.moved[0]);
   EXPECT_FALSE(r.moved[kSide * kSide - 1]);
+  // The volume the smoothing took is given back: none lies between the skin before and after.
+  const double scale = sixVolume(mesh, p) - sixVolume(mesh, expected);
+  ASSERT_GT(std::abs(scale), 1e-3);
+  EXPECT_NEAR(sixVolume(mesh, r.positions), sixVolume(mesh, p), 1e-6 * std::abs(scale));
 }
 
 TEST(FoldRelaxation, ASkinWithoutFoldsDoesNotMove) {

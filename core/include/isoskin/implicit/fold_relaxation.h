@@ -36,8 +36,9 @@ class FoldRelaxation {
   /// vertex of a pair the smoothing made cross (any pair, folds or not, that did not cross
   /// before it) goes back to where the round found it and stays, until no such pair is left.
   /// Last, each connected piece of moved vertices in which a fold is left goes back to
-  /// `positions` as given (and any piece that this makes cross, too). So the crossings after are
-  /// a subset of those before. Sets relaxed[w] for the vertices it moved; returns the number of
+  /// `positions` as given (and any piece that this makes cross, too), and each piece kept gets
+  /// back the volume its smoothing took (keepVolume). So the crossings after are a subset of
+  /// those before. Sets relaxed[w] for the vertices it moved; returns the number of
   /// folds it found at the start. Throws std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
                int rounds, std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed);
@@ -47,6 +48,16 @@ class FoldRelaxation {
   /// triangle when `tested` is empty), sorted, with the tree refitted to `now`.
   std::vector<TrianglePair> crossings(const std::vector<glm::vec3>& now,
                                       const std::vector<bool>& tested);
+
+  /// The smoothing takes volume (the one-ring means pull a crease in): each kept piece of it
+  /// (cluster[w] >= 0, one id per connected piece of moved vertices; -1 not moved) gives it
+  /// back. Its vertices move by s m, m along the normal of the smoothed skin (area-weighted,
+  /// model frame) as long as the smoothing moved the vertex from `input`, and s in [-1, 1] makes
+  /// the volume between the piece and `input` 0 (divergence theorem over the piece's triangles,
+  /// which share their border with `input`). A vertex of a pair this makes cross that did not
+  /// at `positions` as given stays where it was, and its piece finds its s again.
+  void keepVolume(const std::vector<glm::dvec3>& input, const std::vector<int>& cluster,
+                  std::vector<glm::dvec3>& positions);
 
   const Rig& rig_;
   std::vector<uint32_t> representative_;  // per welded vertex, its first file vertex
