@@ -14,8 +14,8 @@ option(ISOSKIN_BUILD_TESTS "Build unit, CLI and benchmark tests" ON)
 option(ISOSKIN_WERROR "Treat compiler warnings as errors" OFF)
 option(ISOSKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISOSKIN_BUILD_GUI "Build the Qt rig inspector (isoskin) and its QtTest tests" ON)
-# The real-characters quality table as tests (label quality, tests/quality): off by default
-# until the implicit method meets every target there (the default run must stay green).
+# The real-characters quality table as tests (label quality, tests/quality): on by default since
+# the implicit method meets every target there; OFF leaves them out.
 option(ISOSKIN_QUALITY_TESTS "Register the quality-table tests (label quality)" ON)
 option(ISOSKIN_FUZZ "Build the libFuzzer harnesses (fuzz/; clang only)" OFF)
 set(ISOSKIN_MODELS_DIR "${PROJECT_SOURCE_DIR}/../shared/data/models"

@@ -43,15 +43,19 @@ std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>
 
 bool FoldRelaxation::near(const TrianglePair& pair, int span) {
   if (stamp_.size() != neighbours_.vertexCount()) stamp_.assign(neighbours_.vertexCount(), 0);
-  ++stampNow_;
+  if (++stampNow_ == 0) {  // wrapped (after 2^32 calls): old stamps would read as this call's
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stampNow_ = 1;
+  }
   const glm::uvec3& a = triangles_[pair.first];
   const glm::uvec3& b = triangles_[pair.second];
   std::vector<uint32_t>& front = front_;
   front.assign({a.x, a.y, a.z});
   for (const uint32_t w : front)
     stamp_[w] = stampNow_;
+  std::vector<uint32_t>& grown = grown_;
   for (int ring = 0; ring < span && !front.empty(); ++ring) {
-    std::vector<uint32_t> grown;
+    grown.clear();
     for (const uint32_t w : front)
       for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k) {
         const uint32_t u = neighbours_.ids[k];
@@ -71,6 +75,8 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
   const size_t n = positions.size();
   if (relaxed.size() != n || neighbours_.vertexCount() != n)
     throw std::invalid_argument("FoldRelaxation::apply: one entry per welded vertex");
+  if (skinning.size() != rig_.joints.size())
+    throw std::invalid_argument("FoldRelaxation::apply: one skinning matrix per joint");
   const std::vector<glm::dvec3> input = positions;
   std::vector<glm::vec3> now(n);
   for (size_t w = 0; w < n; ++w)
@@ -82,7 +88,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
   const std::vector<TrianglePair> initial = pairs;
   std::vector<float> weight(n), next(n);
   std::vector<glm::dvec3> before(n), scratch(n), detail;
-  std::vector<bool> frozen(n), tested(triangles_.size());
+  std::vector<bool> tested(triangles_.size());
   for (int round = 0; round < rounds && !pairs.empty(); ++round) {
     std::fill(weight.begin(), weight.end(), 0.0f);
     size_t folded = 0;
@@ -103,7 +109,6 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       }
       weight.swap(next);
     }
-    std::fill(frozen.begin(), frozen.end(), false);
     before = positions;
     if (detail.empty()) {
       std::vector<BlendedTransform> transforms;
@@ -115,18 +120,21 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
         detail[w] = glm::dvec3(t.rotation * d);
       }
     }
+    std::vector<uint32_t> active;  // the smoothing is local: its steps visit only these
+    for (size_t w = 0; w < n; ++w)
+      if (weight[w] > 0.0f && neighbours_.size(w) > 0) active.push_back(static_cast<uint32_t>(w));
     for (int it = 0; it < (iterations << round); ++it) {
-      for (size_t w = 0; w < n; ++w) {
+      for (const uint32_t w : active) {
         const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
-        scratch[w] = positions[w];
-        if (weight[w] == 0.0f || b == e) continue;
         glm::dvec3 mean(0.0);
         for (uint32_t k = b; k < e; ++k)
           mean += positions[neighbours_.ids[k]];
         mean /= static_cast<double>(e - b);
-        scratch[w] += 0.5 * static_cast<double>(weight[w]) * (mean - positions[w] - detail[w]);
+        scratch[w] =
+            positions[w] + 0.5 * static_cast<double>(weight[w]) * (mean - positions[w] - detail[w]);
       }
-      positions.swap(scratch);
+      for (const uint32_t w : active)
+        positions[w] = scratch[w];
     }
     for (size_t t = 0; t < triangles_.size(); ++t) {
       const glm::uvec3& tri = triangles_[t];
@@ -143,9 +151,8 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
         for (const uint32_t t : {p.first, p.second})
           for (int k = 0; k < 3; ++k) {
             const uint32_t w = triangles_[t][k];
-            if (frozen[w] || positions[w] == before[w]) continue;
+            if (positions[w] == before[w]) continue;  // back already, and stays
             positions[w] = before[w];
-            frozen[w] = true;
             restored = true;
           }
       }
@@ -189,8 +196,17 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       for (int k = 0; k < 3; ++k)
         if (cluster[triangles_[t][k]] >= 0) f(static_cast<size_t>(cluster[triangles_[t][k]]));
   };
+  // The fold's corners may have gone back while the rings around them stayed smoothed.
   for (const TrianglePair& p : pairs)
-    if (isFold(p)) touch(p, [&](size_t c) { undo[c] = true; });
+    if (isFold(p))
+      for (const uint32_t t : {p.first, p.second})
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t w = triangles_[t][k];
+          if (cluster[w] >= 0) undo[static_cast<size_t>(cluster[w])] = true;
+          for (uint32_t j = neighbours_.offsets[w]; j < neighbours_.offsets[w + 1]; ++j)
+            if (cluster[neighbours_.ids[j]] >= 0)
+              undo[static_cast<size_t>(cluster[neighbours_.ids[j]])] = true;
+        }
   std::vector<bool> reverted(n);
   for (;;) {
     bool any = false;

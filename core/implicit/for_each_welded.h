@@ -10,11 +10,11 @@
 
 namespace isoskin {
 
-inline constexpr size_t kGrain = 256;
+inline constexpr size_t kWeldedGrain = 256;
 
 template <class Body>
 void forEachWelded(size_t n, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kWeldedGrain),
                     [&](const tbb::blocked_range<size_t>& r) {
                       for (size_t w = r.begin(); w != r.end(); ++w)
                         body(w);
@@ -25,7 +25,7 @@ void forEachWelded(size_t n, const Body& body) {
 /// block.
 template <class Threads, class Body>
 void forEachWelded(size_t n, Threads& threads, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kGrain),
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, kWeldedGrain),
                     [&](const tbb::blocked_range<size_t>& r) {
                       auto& local = threads.local();
                       for (size_t w = r.begin(); w != r.end(); ++w)

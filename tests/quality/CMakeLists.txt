@@ -9,5 +9,6 @@ foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_id
   add_test(NAME quality.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.py
                    $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case})
-  set_tests_properties(quality.${case} PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED")
+  set_tests_properties(quality.${case} PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED"
+                                                 TIMEOUT 600)
 endforeach()

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -117,13 +118,13 @@ TEST(FoldRelaxation, SmoothsAFoldApartTowardTheRestShapeAndLeavesTheRestAlone) {
   // Toward where the rest shape says, as far as the fold needed to come apart.
   EXPECT_LT(glm::distance(r.positions[v], expected[v]), 0.6 * glm::distance(p[v], expected[v]));
   EXPECT_TRUE(r.moved[v]);
-  // Only the fold's neighbourhood moved: the rings around the strip the smoothing reached.
+  // Only the fold's neighbourhood moved: the strip, its fold triangles and two rings around them.
   for (size_t w = 0; w < p.size(); ++w) {
     const int i = int(w % kSide) - kSide / 2, j = int(w / kSide) - kSide / 2;
     if (!r.moved[w]) {
       EXPECT_EQ(r.positions[w], p[w]) << w;
     } else {
-      EXPECT_TRUE(std::abs(i) <= 3 && std::abs(j) <= 5) << w;
+      EXPECT_TRUE(std::abs(i) <= 3 && std::abs(j) <= 4) << w;
     }
   }
   EXPECT_FALSE(r.moved[0]);
@@ -167,6 +168,52 @@ TEST(FoldRelaxation, SkinCrossingAnotherPieceIsNotAFold) {
   const Relaxed r = relax(rig, glm::mat4(1.0f), p);
   EXPECT_EQ(r.folds, 0u);
   EXPECT_EQ(r.positions, p);
+  EXPECT_EQ(r.moved, std::vector<bool>(p.size(), false));
+}
+
+TEST(FoldRelaxation, TheSmoothingCrossesNothingThatDidNotCrossBefore) {
+  // A second piece of skin lies where the folded strip comes back to: a narrow patch just
+  // above the bowl's middle, under the fold (far away at rest). Smoothing the fold apart all
+  // the way would push the sheet through it.
+  const Rig rig = sheetsRig(2, glm::vec3(0, 0, 5.0f));
+  const std::shared_ptr<const RestMesh> keep = restMeshOf(rig);
+  std::vector<glm::dvec3> p = posed(rig, glm::mat4(1.0f));
+  foldStrip(glm::mat4(1.0f), 2.5f, p);
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i) {
+      const double y = j - kSide / 2;
+      p[size_t(kSide * kSide + j * kSide + i)] =
+          glm::dvec3(0.16 * (i - kSide / 2), y, 0.04 * y * y + 0.01);
+    }
+  std::vector<glm::vec3> f(p.begin(), p.end());
+  const std::vector<TrianglePair> before =
+      intersectingTrianglePairs(f, keep->triangles, keep->triangles);
+  ASSERT_GT(before.size(), 0u);
+  const Relaxed r = relax(rig, glm::mat4(1.0f), p);
+  EXPECT_GT(r.folds, 0u);
+  f.assign(r.positions.begin(), r.positions.end());
+  for (const TrianglePair& q : intersectingTrianglePairs(f, keep->triangles, keep->triangles))
+    EXPECT_TRUE(std::binary_search(before.begin(), before.end(), q))
+        << q.first << " " << q.second << " cross only after";
+}
+
+TEST(FoldRelaxation, OneRelaxationGivesTheSameSkinEveryTimeItIsAsked) {
+  const Rig rig = sheetsRig(1, glm::vec3(0.0f));
+  const glm::mat4 s = glm::scale(glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(0, 1, 0)),
+                                 glm::vec3(1.5f, 1.0f, 0.8f));  // not rigid
+  std::vector<glm::dvec3> folded = posed(rig, s), clean = folded;
+  foldStrip(s, 2.5f, folded);
+  FoldRelaxation fold(rig, *restMeshOf(rig));
+  auto once = [&](std::vector<glm::dvec3> p) {
+    std::vector<bool> moved(p.size(), false);
+    fold.apply({s}, 4, 0, 1, 5, p, moved);
+    return p;
+  };
+  const std::vector<glm::dvec3> first = once(folded);
+  EXPECT_NE(first, folded);
+  EXPECT_EQ(once(clean), clean);
+  EXPECT_EQ(once(folded), first);
+  EXPECT_EQ(relax(rig, s, folded).positions, first);
 }
 
 TEST(FoldRelaxation, RefusesArraysOfTheWrongSize) {
@@ -175,6 +222,10 @@ TEST(FoldRelaxation, RefusesArraysOfTheWrongSize) {
   std::vector<glm::dvec3> p = posed(rig, glm::mat4(1.0f));
   std::vector<bool> moved(p.size() - 1);
   EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, p, moved), std::invalid_argument);
+  moved.resize(p.size());
+  EXPECT_THROW(fold.apply({}, 4, 0, 1, 5, p, moved), std::invalid_argument);
+  std::vector<glm::dvec3> shorter(p.begin(), p.end() - 1);
+  EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, shorter, moved), std::invalid_argument);
 }
 
 }  // namespace

@@ -164,9 +164,11 @@ struct CorrectionParams {
   bool intersectionGuard = true;
   int intersectionHalvings = 3;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
-  /// after the intersection guard: in up to fold_rounds rounds, fold_iterations Laplacian steps
-  /// over the folded triangles' vertices and fold_rings rings around them (one more each round),
-  /// kept only as far as they add no crossing. Both modes.
+  /// after the intersection guard. A fold: two triangles within fold_span edges of each other
+  /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward
+  /// the rest one-ring shape carried by the pose, over the folded triangles' vertices and
+  /// fold_rings + round rings around them; kept only as far as they add no crossing, a piece
+  /// only where every fold of it came apart, its volume given back. Both modes.
   bool foldRelaxation = true;
   int foldSpan = 4;
   int foldRings = 0;

@@ -16,7 +16,7 @@ enum class StopReason : uint8_t {
   MaxIterations,  ///< the iteration limit was reached
   WorseStep,      ///< a step increased |f - iso|; the vertex stays where it was before it
   FlatGradient,   ///< |grad f| below the threshold (outside every field or on a plateau)
-  LowConfidence,  ///< the fields do not explain the skin here at rest: base position kept
+  LowConfidence,  ///< the fields do not explain the skin here at rest: the fields leave it be
 };
 constexpr int kStopReasonCount = 6;
 

@@ -20,8 +20,9 @@ namespace isoskin {
 
 class FoldRelaxation {
  public:
-  /// Keeps the welded triangles of `mesh`, their components, the one-rings, a box tree at rest
-  /// and the pairs that already cross at rest (those are the model's, never a fold).
+  /// Keeps the welded triangles of `mesh`, the one-rings, the rest one-ring details, a box tree
+  /// at rest and the pairs that already cross at rest (those are the model's, never a fold).
+  /// `rig` is kept by reference and must outlive the relaxation.
   FoldRelaxation(const Rig& rig, const RestMesh& mesh);
 
   /// One entry per welded vertex in `positions` and `relaxed` (posed, model frame); one
@@ -35,11 +36,12 @@ class FoldRelaxation {
   /// the fixed point is the rest shape moved rigidly, and a limb does not shrink); then every
   /// vertex of a pair the smoothing made cross (any pair, folds or not, that did not cross
   /// before it) goes back to where the round found it and stays, until no such pair is left.
-  /// Last, each connected piece of moved vertices in which a fold is left goes back to
-  /// `positions` as given (and any piece that this makes cross, too), and each piece kept gets
-  /// back the volume its smoothing took (keepVolume). So the crossings after are a subset of
-  /// those before. Sets relaxed[w] for the vertices it moved; returns the number of
-  /// folds it found at the start. Throws std::invalid_argument when a size does not match.
+  /// Last, each connected piece of moved vertices in which, or next to which, a fold is left goes
+  /// back to `positions` as given (and any piece that this makes cross, too), and each piece kept
+  /// gets back the volume its smoothing took (keepVolume). So the crossings after are a subset of
+  /// those before. Sets relaxed[w] to true for the vertices it moved (and leaves the other
+  /// entries as they were); returns the number of folds it found at the start. Throws
+  /// std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
                int rounds, std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed);
 
@@ -59,17 +61,17 @@ class FoldRelaxation {
   void keepVolume(const std::vector<glm::dvec3>& input, const std::vector<int>& cluster,
                   std::vector<glm::dvec3>& positions);
 
-  const Rig& rig_;
-  std::vector<uint32_t> representative_;  // per welded vertex, its first file vertex
-  std::vector<glm::vec3> restDetail_;     // per welded vertex: one-ring mean - itself, at rest
   /// Whether a corner of the pair's second triangle is within `span` edges of the first's.
   bool near(const TrianglePair& pair, int span);
 
-  std::vector<uint32_t> stamp_, front_;  // scratch of near()
-  uint32_t stampNow_ = 0;
+  const Rig& rig_;
+  std::vector<uint32_t> representative_;    // per welded vertex, its first file vertex
+  std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
   std::vector<glm::uvec3> triangles_;       // welded ids
   VertexRows neighbours_;                   // welded one-rings
   std::vector<TrianglePair> restCrossing_;  // sorted
+  std::vector<uint32_t> stamp_, front_, grown_;  // scratch of near()
+  uint32_t stampNow_ = 0;
   TriangleBvh bvh_;
 };
 

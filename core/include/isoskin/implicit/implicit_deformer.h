@@ -13,8 +13,9 @@
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
 // parameters are relative to the radius r of the vertex's dominant bone's field.
 //
-// Skin without any own field, or with confidence 0, keeps its base position (stop reasons
-// flat_gradient and low_confidence). A component bound to one bone has that bone alone, so it
+// Skin without any own field, or with confidence 0, is not moved by the fields (stop reasons
+// flat_gradient and low_confidence); only the fold relaxation may still smooth it out of a fold
+// of the base skin (Correction::unfolded). A component bound to one bone has that bone alone, so it
 // moves rigidly until another bone's field presses into it.
 //
 // Per frame, per welded vertex, in rounds (correction.rounds, each up to steps_per_round steps):
