@@ -1,6 +1,7 @@
 #include "cli_inputs.h"
 
 #include <cstdio>
+#include <string>
 
 #include "isoskin/base/error.h"
 #include "isoskin/fields/field_io.h"
@@ -93,6 +94,22 @@ const AnimationClip* findClipOption(const Rig& rig, const std::string& name) {
   const int c = rig.findClip(name);
   if (c < 0) throw InputError("--clip", "the model has no clip '" + name + "'");
   return &rig.clips[static_cast<size_t>(c)];
+}
+
+FrameRange framesOption(const ClipOptions& o, const AnimationClip* clip) {
+  if (o.frames.empty()) return clip != nullptr ? clipFrames(clip->duration, o.fps) : FrameRange{};
+  const FrameRange range = parseFrameRange(o.frames);
+  if (clip != nullptr) {
+    const int end = clipFrames(clip->duration, o.fps).last;
+    if (range.last > end) {
+      char fps[32];
+      std::snprintf(fps, sizeof fps, "%g", o.fps);
+      printWarnings({"--frames " + o.frames + ": clip '" + clip->name + "' ends at frame " +
+                     std::to_string(end) + " at " + fps +
+                     " fps; the frames after it hold its last pose"});
+    }
+  }
+  return range;
 }
 
 ImplicitSkinningParams loadParamsOption(const std::string& path) {

@@ -11,6 +11,7 @@
 #include "isoskin/base/params.h"
 #include "isoskin/base/progress.h"
 #include "isoskin/fields/bone_field.h"
+#include "isoskin/io/frame_range.h"
 #include "isoskin/rig/animation.h"
 #include "isoskin/rig/import_sandbox.h"
 #include "isoskin/rig/rig.h"
@@ -43,6 +44,10 @@ Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
 
 /// The clip `name` (--clip) of `rig`, or nullptr when `name` is empty.
 const AnimationClip* findClipOption(const Rig& rig, const std::string& name);
+
+/// The frames to play: --frames when given (a warning when they go past the clip's last frame,
+/// where the clip holds its last pose), else the whole of `clip`; none without a clip.
+FrameRange framesOption(const ClipOptions& o, const AnimationClip* clip);
 
 /// The parameters in `path` (--params), or the defaults when it is empty.
 ImplicitSkinningParams loadParamsOption(const std::string& path);

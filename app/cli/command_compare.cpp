@@ -115,8 +115,7 @@ Command addCompareCommand(CLI::App& app) {
     if (rig.clips.empty()) throw InputError(o->in.model, "the model has no clip to compare over");
     const AnimationClip* clip = findClipOption(rig, o->in.clip);
     if (clip == nullptr) clip = &rig.clips.front();
-    const FrameRange range = o->in.frames.empty() ? clipFrames(clip->duration, o->in.fps)
-                                                  : parseFrameRange(o->in.frames);
+    const FrameRange range = framesOption(o->in, clip);
     const double fps = o->in.fps;
     const PoseAtFrame poseAt = [&](int frame) {
       return clipPose(rig, *clip, static_cast<float>(frame / fps));

@@ -64,9 +64,7 @@ Command addDeformCommand(CLI::App& app) {
     const AnimationClip* clip = findClipOption(rig, o->in.clip);
     if (clip == nullptr && !rig.clips.empty() && o->rotations.empty()) clip = &rig.clips.front();
     const JointRotations rotations = parseJointRotations(rig, o->rotations);
-    const FrameRange range = !o->in.frames.empty() ? parseFrameRange(o->in.frames)
-                             : clip != nullptr     ? clipFrames(clip->duration, o->in.fps)
-                                                   : FrameRange{};
+    const FrameRange range = framesOption(o->in, clip);
     const double fps = o->in.fps;
     const PoseAtFrame poseAt = [&](int frame) {
       Pose pose =

@@ -183,6 +183,8 @@ isoskin_cli_test(compare_arm 0 ARGS compare default --clip bend --frames 30:60:1
                  STDOUT "4 frames.*lbs +4 .*dqs +4 .*deltamush +4 .*implicit +4 ")
 isoskin_cli_test(compare_json 0 ARGS compare default --clip bend --frames 60:60 --methods lbs,implicit --json
                  STDOUT "\"method\": \"lbs\".*\"method\": \"implicit\"")
+isoskin_cli_test(compare_past_the_clip 0 ARGS compare default --clip bend --frames 60:70:10 --methods lbs
+                 STDOUT "2 frames" STDERR "clip 'bend' ends at frame 60 at 30 fps; the frames after it hold")
 isoskin_cli_test(compare_bad_method 1 ARGS compare default --methods lbs,foo STDERR "unknown method 'foo'")
 isoskin_cli_test(compare_no_clip 1 ARGS compare ${models}/pab_generic_man/arnaud.fbx MODELS
                  STDERR "arnaud.fbx: the model has no clip")
