@@ -1,7 +1,8 @@
 # GUI tests (QtTest, label `gui`): the main window on the default rig, layers, timeline, posing,
 # picking, re-bake and cancel, bad files, drag and drop; File > Export animation (export_test);
-# opening a model in the background with Cancel (import_test); many models and cancelled
-# re-bakes in a row without the memory growing (churn_test).
+# opening a model in the background with Cancel (import_test); File > Import limits
+# (import_limits_test); many models and cancelled re-bakes in a row without the memory growing
+# (churn_test).
 # They need an X display; without one they run under `xvfb-run -a` (the wrapper below), so they
 # also run from a plain ctest.
 
@@ -24,6 +25,8 @@ isoskin_gui_test(isoskin_gui_test main_window_test.cpp main_window)
 isoskin_gui_test(isoskin_gui_export_test export_test.cpp export)
 # Opening a model: the worker thread and process, the busy bar, Cancel, crashes and limits.
 isoskin_gui_test(isoskin_gui_import_test import_test.cpp import)
+# File > Import limits: the dialog, the limits kept in QSettings, a tiny one on a real model.
+isoskin_gui_test(isoskin_gui_import_limits_test import_limits_test.cpp import_limits)
 # 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: the resident
 # memory after the first model grows by at most 50 MB.
 isoskin_gui_test(isoskin_gui_churn_test churn_test.cpp churn)

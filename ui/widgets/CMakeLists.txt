@@ -23,6 +23,10 @@ add_library(isoskin_widgets STATIC
   src/gui_app.cpp
   src/import_job.h
   src/import_job.cpp
+  src/import_limits_dialog.h
+  src/import_limits_dialog.cpp
+  src/import_limits_settings.h
+  src/import_limits_settings.cpp
   src/job_progress.h
   src/job_status.h
   src/job_status.cpp

@@ -13,6 +13,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include "import_limits_settings.h"
 #include "isoskin/rig/import_sandbox.h"
 #include "isoskin/ui/main_window.h"
 #include "isoskin/ui/rig_document.h"
@@ -74,36 +75,41 @@ int runGui(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Write the window to OUT.png once baked, then quit.",
                                 "OUT.png");
   const QCommandLineOption size("size", "Window size for --screenshot.", "WxH", "1280x800");
-  const QCommandLineOption importMemory(
-      "import-memory",
-      "Memory a model import may take, MiB (default: 4096, or half the RAM when less).", "MIB");
+  const QCommandLineOption importMemory("import-memory",
+                                        "Memory a model import may take, MiB, for this session "
+                                        "(default: as set in File > Import limits, "
+                                        "else 4096, or half the RAM when less).",
+                                        "MIB");
   const QCommandLineOption importSeconds(
       "import-seconds",
-      "CPU seconds a model import may take (wall clock: 1.5 times that; default 120).", "S");
+      "CPU seconds a model import may take, for this session (wall clock: 1.5 times that; "
+      "default: as set in File > Import limits, else 120).",
+      "S");
   for (const QCommandLineOption& o :
        {anim, clip, frame, method, layers, bone, shot, size, importMemory, importSeconds})
     parser.addOption(o);
   parser.process(app);
 
-  // The same limits and bounds as isoskin-cli's options.
-  ImportLimits limits;
-  double value = 0.0;
-  if (parser.isSet(importMemory)) {
-    if (!numberIn(parser.value(importMemory), 16.0, 1048576.0, value)) {
-      std::fprintf(stderr, "isoskin: --import-memory: a number of MiB from 16 to 1048576\n");
-      return 1;
-    }
-    limits.memoryBytes = static_cast<uint64_t>(value * 1048576.0);
+  // The same bounds as isoskin-cli's options; checked before the window opens.
+  double memoryMiB = 0.0, seconds = 0.0;
+  if (parser.isSet(importMemory) &&
+      !numberIn(parser.value(importMemory), kMinImportMiB, kMaxImportMiB, memoryMiB)) {
+    std::fprintf(stderr, "isoskin: --import-memory: a number of MiB from %d to %d\n", kMinImportMiB,
+                 kMaxImportMiB);
+    return 1;
   }
-  if (parser.isSet(importSeconds)) {
-    if (!numberIn(parser.value(importSeconds), 1.0, 86400.0, value)) {
-      std::fprintf(stderr, "isoskin: --import-seconds: a number of seconds from 1 to 86400\n");
-      return 1;
-    }
-    limits.setSeconds(value);
+  if (parser.isSet(importSeconds) &&
+      !numberIn(parser.value(importSeconds), kMinImportSeconds, kMaxImportSeconds, seconds)) {
+    std::fprintf(stderr, "isoskin: --import-seconds: a number of seconds from %g to %g\n",
+                 kMinImportSeconds, kMaxImportSeconds);
+    return 1;
   }
 
   MainWindow window;
+  // The options replace the kept limits (File > Import limits) for this session only.
+  ImportLimits limits = window.document().importLimits();
+  if (parser.isSet(importMemory)) limits.memoryBytes = static_cast<uint64_t>(memoryMiB * 1048576.0);
+  if (parser.isSet(importSeconds)) limits.setSeconds(seconds);
   window.document().setImportLimits(limits);
   if (parser.isSet(method)) window.setMethod(parser.value(method));
   if (parser.isSet(layers)) {

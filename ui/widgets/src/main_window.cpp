@@ -23,6 +23,7 @@
 #include "diagnostics_dock.h"
 #include "export_dialog.h"
 #include "export_job.h"
+#include "import_limits_dialog.h"
 #include "isoskin/ui/rig_document.h"
 #include "job_status.h"
 #include "layers_dock.h"
@@ -169,6 +170,9 @@ void MainWindow::Impl::buildMenus() {
   exportAction->setObjectName("exportAction");
   exportAction->setShortcut(QKeySequence("Ctrl+E"));
   file->addSeparator();
+  file->addAction("Import &limits...", self, [this]() { self->showImportLimitsDialog(); })
+      ->setObjectName("importLimitsAction");
+  file->addSeparator();
   QAction* quit = file->addAction("&Quit", self, [this]() { self->close(); });
   quit->setShortcut(QKeySequence::Quit);
 
@@ -246,6 +250,29 @@ void MainWindow::showExportDialog() {
 
 QDialog* MainWindow::exportDialog() const {
   return impl_->exportDialog;
+}
+
+void MainWindow::showImportLimitsDialog() {
+  if (impl_->importLimitsDialog != nullptr) {
+    impl_->importLimitsDialog->raise();
+    return;
+  }
+  auto* dialog = new ImportLimitsDialog(*impl_->doc, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this]() {
+    const ImportLimits l = impl_->doc->importLimits();
+    statusBar()->showMessage(QString("import limits: %1 MiB, %2 s of CPU (%3 s wall clock), "
+                                     "from the next file opened")
+                                 .arg(l.memoryBytes / 1048576)
+                                 .arg(l.cpuSeconds, 0, 'g', 6)
+                                 .arg(l.wallSeconds, 0, 'g', 6));
+  });
+  impl_->importLimitsDialog = dialog;
+  dialog->open();
+}
+
+QDialog* MainWindow::importLimitsDialog() const {
+  return impl_->importLimitsDialog;
 }
 
 bool MainWindow::exportAnimation(const AnimationExport& what) {

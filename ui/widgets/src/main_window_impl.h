@@ -12,6 +12,7 @@
 #include "diagnostics_dock.h"
 #include "export_dialog.h"
 #include "export_job.h"
+#include "import_limits_dialog.h"
 #include "isoskin/ui/main_window.h"
 #include "isoskin/ui/rig_document.h"
 #include "job_status.h"
@@ -41,6 +42,7 @@ struct MainWindow::Impl {
   JobStatus* exportStatus = nullptr;
   QPointer<QMessageBox> error;
   QPointer<ExportDialog> exportDialog;
+  QPointer<ImportLimitsDialog> importLimitsDialog;
 
   void buildUi();
   void wireViewport();

@@ -7,6 +7,7 @@
 
 #include "document_pose.h"
 #include "freed_memory.h"
+#include "import_limits_settings.h"
 #include "rig_document_impl.h"
 
 namespace isoskin::ui {
@@ -86,6 +87,7 @@ void RigDocument::Impl::loadSettings() {
       params = ImplicitSkinningParams{};  // settings from another version: defaults
     }
   }
+  importLimits = storedImportLimits();
 }
 
 RigDocument::RigDocument(QObject* parent) : QObject(parent), impl_(std::make_unique<Impl>()) {

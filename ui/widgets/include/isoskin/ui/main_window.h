@@ -120,6 +120,12 @@ class MainWindow : public QMainWindow {
   void cancelExport();
   bool isExporting() const;
 
+  /// File > Import limits: opens the dialog of the import worker's memory and CPU time
+  /// (window-modal, importLimitsDialog() while open), whose OK sets document().importLimits(),
+  /// keeps them for the next start (QSettings) and says so in the status bar.
+  void showImportLimitsDialog();
+  QDialog* importLimitsDialog() const;
+
   /// What is open and shown: the object every dock observes.
   RigDocument& document() const;
 

@@ -31,7 +31,7 @@ class RigDocument : public QObject {
   Q_OBJECT
 
  public:
-  /// Reads the persisted method, layers, frame rate and parameters (QSettings).
+  /// Reads the persisted method, layers, frame rate, parameters and import limits (QSettings).
   explicit RigDocument(QObject* parent = nullptr);
   /// Cancels a running bake and waits for it.
   ~RigDocument() override;
@@ -52,8 +52,9 @@ class RigDocument : public QObject {
   bool isImporting() const;
   /// Stops the running import: its worker process is killed and the current model stays.
   void cancelImport();
-  /// The limits of the import worker: isoskin-cli's defaults, --import-memory and
-  /// --import-seconds on the GUI's command line.
+  /// The limits of the import worker: isoskin-cli's defaults, replaced by those File > Import
+  /// limits kept, and for one session by --import-memory and --import-seconds on the GUI's
+  /// command line.
   void setImportLimits(const ImportLimits& limits);
   ImportLimits importLimits() const;
   /// The path given to open() (kDefaultModel for the arm); empty before the first model.
