@@ -16,6 +16,10 @@ FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
       restCrossing_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)),
       bvh_(mesh.positions, mesh.triangles) {
   restDetail_.resize(mesh.positions.size());
+  restEdge_.resize(neighbours_.ids.size());
+  for (size_t w = 0; w < restDetail_.size(); ++w)
+    for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
+      restEdge_[k] = glm::distance(mesh.positions[w], mesh.positions[neighbours_.ids[k]]);
   for (size_t w = 0; w < restDetail_.size(); ++w) {
     const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
     if (b == e) continue;
@@ -39,6 +43,16 @@ std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>
                              }),
               pairs.end());
   return pairs;
+}
+
+double FoldRelaxation::worstEdge(size_t w, const std::vector<glm::dvec3>& positions) const {
+  double worst = 0.0;
+  for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
+    if (restEdge_[k] > 0.0f)
+      worst = std::max(worst, std::abs(glm::distance(positions[w], positions[neighbours_.ids[k]]) /
+                                           static_cast<double>(restEdge_[k]) -
+                                       1.0));
+  return worst;
 }
 
 bool FoldRelaxation::near(const TrianglePair& pair, int span) {
@@ -70,8 +84,8 @@ bool FoldRelaxation::near(const TrianglePair& pair, int span) {
 }
 
 size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings,
-                             int iterations, int rounds, std::vector<glm::dvec3>& positions,
-                             std::vector<bool>& relaxed) {
+                             int iterations, int rounds, double stretch,
+                             std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed) {
   const size_t n = positions.size();
   if (relaxed.size() != n || neighbours_.vertexCount() != n)
     throw std::invalid_argument("FoldRelaxation::apply: one entry per welded vertex");
@@ -207,6 +221,15 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
             if (cluster[neighbours_.ids[j]] >= 0)
               undo[static_cast<size_t>(cluster[neighbours_.ids[j]])] = true;
         }
+  // Nor where it stretched or squeezed an edge well past the worst edge of the skin it was
+  // given: a fold smoothed apart at that price is a spike.
+  double worstBefore = 0.0;
+  for (size_t w = 0; w < n; ++w)
+    worstBefore = std::max(worstBefore, worstEdge(w, input));
+  const double worstAllowed = stretch * worstBefore;
+  for (size_t w = 0; w < n; ++w)
+    if (cluster[w] >= 0 && worstEdge(w, positions) > worstAllowed)
+      undo[static_cast<size_t>(cluster[w])] = true;
   std::vector<bool> reverted(n);
   for (;;) {
     bool any = false;
@@ -231,14 +254,14 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       if (!std::binary_search(initial.begin(), initial.end(), p))
         touch(p, [&](size_t c) { undo[c] = true; });
   }
-  keepVolume(input, cluster, positions);
+  keepVolume(input, cluster, worstAllowed, positions);
   for (size_t w = 0; w < n; ++w)
     if (positions[w] != input[w]) relaxed[w] = true;
   return found;
 }
 
 void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
-                                const std::vector<int>& cluster,
+                                const std::vector<int>& cluster, double worst,
                                 std::vector<glm::dvec3>& positions) {
   const size_t n = positions.size();
   const int clusters = cluster.empty() ? 0 : *std::max_element(cluster.begin(), cluster.end()) + 1;
@@ -314,17 +337,24 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
     }
     std::fill(pending.begin(), pending.end(), false);
     bool any = false;
+    auto pin = [&](uint32_t w) {
+      if (cluster[w] < 0 || move[w] == glm::dvec3(0.0)) return;
+      move[w] = glm::dvec3(0.0);
+      positions[w] = relaxed[w];
+      pending[static_cast<size_t>(cluster[w])] = any = true;
+    };
     for (const TrianglePair& p : crossings(now, tested)) {
       if (std::binary_search(kept.begin(), kept.end(), p)) continue;
       for (const uint32_t t : {p.first, p.second})
-        for (int k = 0; k < 3; ++k) {
-          const uint32_t w = triangles_[t][k];
-          if (cluster[w] < 0 || move[w] == glm::dvec3(0.0)) continue;
-          move[w] = glm::dvec3(0.0);
-          positions[w] = relaxed[w];
-          pending[static_cast<size_t>(cluster[w])] = any = true;
-        }
+        for (int k = 0; k < 3; ++k)
+          pin(triangles_[t][k]);
     }
+    for (size_t w = 0; w < n; ++w)
+      if (positions[w] != relaxed[w] && worstEdge(w, positions) > worst) {
+        pin(static_cast<uint32_t>(w));
+        for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
+          pin(neighbours_.ids[k]);
+      }
     if (!any) break;
   }
 }

@@ -381,7 +381,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
                               positions_, guarded);
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
-                           positions_, unfolded);
+                           c.foldStretch, positions_, unfolded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -12,7 +12,8 @@
 namespace isoskin {
 namespace {
 
-constexpr int kSide = 11;  // vertices along each side of a sheet
+constexpr int kSide = 11;          // vertices along each side of a sheet
+constexpr double kStretch = 1.25;  // the default correction.fold_stretch
 
 // `sheets` square sheets of kSide x kSide vertices (spacing 1), each a shallow bowl
 // z = 0.04 (x^2 + y^2) around its middle (so the one-rings carry detail), sheet k offset by
@@ -92,7 +93,7 @@ Relaxed relax(const Rig& rig, const glm::mat4& skinning, std::vector<glm::dvec3>
   FoldRelaxation fold(rig, *restMeshOf(rig));
   Relaxed r;
   r.moved.assign(p.size(), false);
-  r.folds = fold.apply({skinning}, 4, 0, 1, rounds, p, r.moved);
+  r.folds = fold.apply({skinning}, 4, 0, 1, rounds, kStretch, p, r.moved);
   r.positions = std::move(p);
   return r;
 }
@@ -206,7 +207,7 @@ TEST(FoldRelaxation, OneRelaxationGivesTheSameSkinEveryTimeItIsAsked) {
   FoldRelaxation fold(rig, *restMeshOf(rig));
   auto once = [&](std::vector<glm::dvec3> p) {
     std::vector<bool> moved(p.size(), false);
-    fold.apply({s}, 4, 0, 1, 5, p, moved);
+    fold.apply({s}, 4, 0, 1, 5, kStretch, p, moved);
     return p;
   };
   const std::vector<glm::dvec3> first = once(folded);
@@ -221,11 +222,13 @@ TEST(FoldRelaxation, RefusesArraysOfTheWrongSize) {
   FoldRelaxation fold(rig, *restMeshOf(rig));
   std::vector<glm::dvec3> p = posed(rig, glm::mat4(1.0f));
   std::vector<bool> moved(p.size() - 1);
-  EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, p, moved), std::invalid_argument);
+  EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, kStretch, p, moved),
+               std::invalid_argument);
   moved.resize(p.size());
-  EXPECT_THROW(fold.apply({}, 4, 0, 1, 5, p, moved), std::invalid_argument);
+  EXPECT_THROW(fold.apply({}, 4, 0, 1, 5, kStretch, p, moved), std::invalid_argument);
   std::vector<glm::dvec3> shorter(p.begin(), p.end() - 1);
-  EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, shorter, moved), std::invalid_argument);
+  EXPECT_THROW(fold.apply({glm::mat4(1.0f)}, 4, 0, 1, 5, kStretch, shorter, moved),
+               std::invalid_argument);
 }
 
 }  // namespace

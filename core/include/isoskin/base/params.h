@@ -168,12 +168,15 @@ struct CorrectionParams {
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward
   /// the rest one-ring shape carried by the pose, over the folded triangles' vertices and
   /// fold_rings + round rings around them; kept only as far as they add no crossing, a piece
-  /// only where every fold of it came apart, its volume given back. Both modes.
+  /// only where every fold of it came apart and no edge's distortion |l / l0 - 1| passes
+  /// fold_stretch times the worst edge's of the skin it was given (a fold smoothed apart by
+  /// stretching an edge far is a spike), its volume given back. Both modes.
   bool foldRelaxation = true;
   int foldSpan = 4;
   int foldRings = 0;
   int foldIterations = 1;
   int foldRounds = 5;
+  double foldStretch = 1.25;
 };
 
 /// Iso-surface tracking (correction.mode = tracking; implicit/iso_tracker.h).

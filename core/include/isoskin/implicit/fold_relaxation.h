@@ -36,14 +36,17 @@ class FoldRelaxation {
   /// the fixed point is the rest shape moved rigidly, and a limb does not shrink); then every
   /// vertex of a pair the smoothing made cross (any pair, folds or not, that did not cross
   /// before it) goes back to where the round found it and stays, until no such pair is left.
-  /// Last, each connected piece of moved vertices in which, or next to which, a fold is left goes
-  /// back to `positions` as given (and any piece that this makes cross, too), and each piece kept
-  /// gets back the volume its smoothing took (keepVolume). So the crossings after are a subset of
+  /// Last, each connected piece of moved vertices in which, or next to which, a fold is left, or
+  /// with an edge distortion |l / l0 - 1| over `stretch` times the worst edge's at `positions`
+  /// as given, goes back to `positions` as given (and any piece that this makes cross, too), and
+  /// each piece kept gets back the volume its smoothing took (keepVolume, under the same edge
+  /// bound). So the crossings after are a subset of
   /// those before. Sets relaxed[w] to true for the vertices it moved (and leaves the other
   /// entries as they were); returns the number of folds it found at the start. Throws
   /// std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
-               int rounds, std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed);
+               int rounds, double stretch, std::vector<glm::dvec3>& positions,
+               std::vector<bool>& relaxed);
 
  private:
   /// The pairs that cross at `now` and not at rest, among those with a `tested` triangle (every
@@ -57,9 +60,13 @@ class FoldRelaxation {
   /// model frame) as long as the smoothing moved the vertex from `input`, and s in [-1, 1] makes
   /// the volume between the piece and `input` 0 (divergence theorem over the piece's triangles,
   /// which share their border with `input`). A vertex of a pair this makes cross that did not
-  /// at `positions` as given stays where it was, and its piece finds its s again.
+  /// at `positions` as given, or with an edge distortion over `worst` (and its neighbours),
+  /// stays where it was, and its piece finds its s again.
   void keepVolume(const std::vector<glm::dvec3>& input, const std::vector<int>& cluster,
-                  std::vector<glm::dvec3>& positions);
+                  double worst, std::vector<glm::dvec3>& positions);
+
+  /// The largest edge distortion |l / l0 - 1| around welded vertex w at `positions` (l0 at rest).
+  double worstEdge(size_t w, const std::vector<glm::dvec3>& positions) const;
 
   /// Whether a corner of the pair's second triangle is within `span` edges of the first's.
   bool near(const TrianglePair& pair, int span);
@@ -67,6 +74,7 @@ class FoldRelaxation {
   const Rig& rig_;
   std::vector<uint32_t> representative_;    // per welded vertex, its first file vertex
   std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
+  std::vector<float> restEdge_;             // per one-ring entry: the edge's rest length
   std::vector<glm::uvec3> triangles_;       // welded ids
   VertexRows neighbours_;                   // welded one-rings
   std::vector<TrianglePair> restCrossing_;  // sorted
