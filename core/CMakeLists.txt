@@ -52,6 +52,7 @@ add_library(isoskin_core
   implicit/intersection_guard.cpp
   implicit/iso_tracker.cpp
   implicit/mean_value_weights.cpp
+  implicit/rest_edges.cpp
   implicit/skin_binding.cpp
   implicit/volume_guard.cpp
   quality/quality_metrics.cpp

@@ -111,7 +111,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});
   v("correction", "fold_iterations", p.correction.foldIterations, Range<int>{0, 100});
   v("correction", "fold_rounds", p.correction.foldRounds, Range<int>{0, 20});
-  v("correction", "fold_stretch", p.correction.foldStretch, Range<double>{1.0, 100.0});
+  v("correction", "max_stretch", p.correction.maxStretch, Range<double>{1.0, 100.0});
   v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
   v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
 }

@@ -11,15 +11,12 @@ namespace isoskin {
 FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
     : rig_(rig),
       representative_(mesh.representative),
+      edges_(mesh),
       triangles_(mesh.triangles),
       neighbours_(mesh.neighbours),
       restCrossing_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)),
       bvh_(mesh.positions, mesh.triangles) {
   restDetail_.resize(mesh.positions.size());
-  restEdge_.resize(neighbours_.ids.size());
-  for (size_t w = 0; w < restDetail_.size(); ++w)
-    for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
-      restEdge_[k] = glm::distance(mesh.positions[w], mesh.positions[neighbours_.ids[k]]);
   for (size_t w = 0; w < restDetail_.size(); ++w) {
     const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
     if (b == e) continue;
@@ -43,16 +40,6 @@ std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>
                              }),
               pairs.end());
   return pairs;
-}
-
-double FoldRelaxation::worstEdge(size_t w, const std::vector<glm::dvec3>& positions) const {
-  double worst = 0.0;
-  for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
-    if (restEdge_[k] > 0.0f)
-      worst = std::max(worst, std::abs(glm::distance(positions[w], positions[neighbours_.ids[k]]) /
-                                           static_cast<double>(restEdge_[k]) -
-                                       1.0));
-  return worst;
 }
 
 bool FoldRelaxation::near(const TrianglePair& pair, int span) {
@@ -84,7 +71,7 @@ bool FoldRelaxation::near(const TrianglePair& pair, int span) {
 }
 
 size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings,
-                             int iterations, int rounds, double stretch,
+                             int iterations, int rounds, double stretchLimit,
                              std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed) {
   const size_t n = positions.size();
   if (relaxed.size() != n || neighbours_.vertexCount() != n)
@@ -221,14 +208,10 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
             if (cluster[neighbours_.ids[j]] >= 0)
               undo[static_cast<size_t>(cluster[neighbours_.ids[j]])] = true;
         }
-  // Nor where it stretched or squeezed an edge well past the worst edge of the skin it was
-  // given: a fold smoothed apart at that price is a spike.
-  double worstBefore = 0.0;
+  // Nor where it stretched or squeezed an edge past the limit: a fold smoothed apart at that
+  // price is a spike.
   for (size_t w = 0; w < n; ++w)
-    worstBefore = std::max(worstBefore, worstEdge(w, input));
-  const double worstAllowed = stretch * worstBefore;
-  for (size_t w = 0; w < n; ++w)
-    if (cluster[w] >= 0 && worstEdge(w, positions) > worstAllowed)
+    if (cluster[w] >= 0 && edges_.around(w, positions) > stretchLimit)
       undo[static_cast<size_t>(cluster[w])] = true;
   std::vector<bool> reverted(n);
   for (;;) {
@@ -254,7 +237,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       if (!std::binary_search(initial.begin(), initial.end(), p))
         touch(p, [&](size_t c) { undo[c] = true; });
   }
-  keepVolume(input, cluster, worstAllowed, positions);
+  keepVolume(input, cluster, stretchLimit, positions);
   for (size_t w = 0; w < n; ++w)
     if (positions[w] != input[w]) relaxed[w] = true;
   return found;
@@ -350,7 +333,7 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
           pin(triangles_[t][k]);
     }
     for (size_t w = 0; w < n; ++w)
-      if (positions[w] != relaxed[w] && worstEdge(w, positions) > worst) {
+      if (positions[w] != relaxed[w] && edges_.around(w, positions) > worst) {
         pin(static_cast<uint32_t>(w));
         for (uint32_t k = neighbours_.offsets[w]; k < neighbours_.offsets[w + 1]; ++k)
           pin(neighbours_.ids[k]);

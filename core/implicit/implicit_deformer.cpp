@@ -375,13 +375,15 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     unbulged = positions_;
     volumeGuard_->bulge(base, held, c.volumeBulgeRings, positions_);
   }
+  // No stage after the march stretches an edge far past the base skinning's worst: a spike.
+  const double stretchLimit = c.maxStretch * intersectionGuard_->edges().worst(base);
   if (c.intersectionGuard)
     intersectionGuard_->apply(base, unbulged.empty() ? nullptr : &unbulged, held,
                               c.intersectionHalvings, c.mode == CorrectionMode::Stateless,
-                              positions_, guarded);
+                              stretchLimit, positions_, guarded);
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
-                           c.foldStretch, positions_, unfolded);
+                           stretchLimit, positions_, unfolded);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -12,8 +12,8 @@
 namespace isoskin {
 namespace {
 
-constexpr int kSide = 11;          // vertices along each side of a sheet
-constexpr double kStretch = 1.25;  // the default correction.fold_stretch
+constexpr int kSide = 11;         // vertices along each side of a sheet
+constexpr double kStretch = 1e9;  // no spike limit (correction.max_stretch)
 
 // `sheets` square sheets of kSide x kSide vertices (spacing 1), each a shallow bowl
 // z = 0.04 (x^2 + y^2) around its middle (so the one-rings carry detail), sheet k offset by
@@ -215,6 +215,20 @@ TEST(FoldRelaxation, OneRelaxationGivesTheSameSkinEveryTimeItIsAsked) {
   EXPECT_EQ(once(clean), clean);
   EXPECT_EQ(once(folded), first);
   EXPECT_EQ(relax(rig, s, folded).positions, first);
+}
+
+TEST(FoldRelaxation, AFoldSmoothedApartOnlyByStretchingAnEdgePastTheLimitIsLeftAsItWas) {
+  const Rig rig = sheetsRig(1, glm::vec3(0.0f));
+  const glm::mat4 s(1.0f);
+  std::vector<glm::dvec3> p = posed(rig, s);
+  foldStrip(s, 2.5f, p);
+  FoldRelaxation fold(rig, *restMeshOf(rig));
+  std::vector<glm::dvec3> q = p;
+  std::vector<bool> moved(p.size(), false);
+  EXPECT_GT(fold.apply({s}, 4, 0, 1, 5, 1e-3, q, moved), 0u);
+  EXPECT_EQ(q, p);
+  EXPECT_EQ(moved, std::vector<bool>(p.size(), false));
+  EXPECT_NE(relax(rig, s, p).positions, p);  // it comes apart without the limit
 }
 
 TEST(FoldRelaxation, RefusesArraysOfTheWrongSize) {

@@ -5,6 +5,8 @@
 namespace isoskin {
 namespace {
 
+constexpr double kNoLimit = 1e9;  // no spike limit
+
 // Sheet A: a triangle in the plane z = 0 (vertices 0..2). Sheet B: a steep triangle above its
 // middle (vertices 3..5) whose lowest corner, vertex 3, is 0.05 above A in the base skinning.
 std::vector<glm::dvec3> baseSkin() {
@@ -26,7 +28,8 @@ TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {
   p[3].z = -0.5;  // the correction pushed B's corner through A
   std::vector<bool> guarded(6, false);
   // Halved four times: -0.55 -> -0.275 -> -0.1375 -> -0.06875 -> -0.034375, above A at last.
-  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 4, true, p, guarded), 4);
+  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 4, true, kNoLimit, p, guarded),
+            4);
   EXPECT_NEAR(p[3].z, 0.05 - 0.55 / 16.0, 1e-12);
   for (size_t w : {0, 1, 2, 4, 5})
     EXPECT_EQ(p[w], base[w]) << w;
@@ -35,7 +38,8 @@ TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {
   std::vector<glm::dvec3> q = base;
   q[3].z = -0.5;
   std::vector<bool> again(6, false);
-  guard.apply(base, nullptr, std::vector<bool>(6, false), 2, true, q, again);  // then undone
+  guard.apply(base, nullptr, std::vector<bool>(6, false), 2, true, kNoLimit, q,
+              again);  // then undone
   EXPECT_EQ(q[3], base[3]);
 }
 
@@ -47,7 +51,7 @@ TEST(IntersectionGuard, MovesWhatPressedIntoAContactNotTheContact) {
   p[3].z = -0.5;
   std::vector<bool> held(6, false), guarded(6, false);
   held[0] = true;
-  guard.apply(base, nullptr, held, 0, true, p, guarded);
+  guard.apply(base, nullptr, held, 0, true, kNoLimit, p, guarded);
   EXPECT_EQ(p[0].z, 0.01);
   EXPECT_EQ(p[3], base[3]);
 }
@@ -60,11 +64,13 @@ TEST(IntersectionGuard, LeavesTheBaseSkinningsOwnCrossingsAndUncrossedSkinAlone)
   p[3].z = -0.4;
   p[4].x = 0.3;
   std::vector<bool> guarded(6, false);
-  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 3, true, p, guarded), 0);
+  EXPECT_EQ(guard.apply(base, nullptr, std::vector<bool>(6, false), 3, true, kNoLimit, p, guarded),
+            0);
   EXPECT_EQ(p[3].z, -0.4);
   EXPECT_EQ(guarded, std::vector<bool>(6, false));
-  EXPECT_THROW(guard.apply(base, nullptr, std::vector<bool>(5, false), 3, true, p, guarded),
-               std::invalid_argument);
+  EXPECT_THROW(
+      guard.apply(base, nullptr, std::vector<bool>(5, false), 3, true, kNoLimit, p, guarded),
+      std::invalid_argument);
 }
 
 // A third sheet C, far away in the base skinning, was corrected to just above B's corner: taking
@@ -87,13 +93,58 @@ TEST(IntersectionGuard, TakingSkinBackDoesNotCrossItWithSkinStillCorrected) {
   IntersectionGuard guard(m);
   std::vector<glm::dvec3> p = corrected;
   std::vector<bool> guarded(9, false);
-  guard.apply(base, nullptr, held, 0, false, p, guarded);
+  guard.apply(base, nullptr, held, 0, false, kNoLimit, p, guarded);
   EXPECT_EQ(p, corrected);  // the corner stays: one crossing (A, B), not a new one (B, C)
   EXPECT_EQ(guarded, std::vector<bool>(9, false));
 
   p = corrected;
-  guard.apply(base, nullptr, held, 0, true, p, guarded);  // spreading: C goes back too
+  guard.apply(base, nullptr, held, 0, true, kNoLimit, p, guarded);  // spreading: C goes back too
   EXPECT_EQ(p, base);
+}
+
+}  // namespace
+}  // namespace isoskin
+
+namespace isoskin {
+namespace {
+
+// Sheet A, flat: triangle (0, 1, 3) and, across edge 0-1, triangle (0, 2, 1), whose edge 1-2 is
+// short (0.1); with its one-rings. Sheet B (4..6): a steep triangle whose top corner lies 0.03
+// under (0, 1, 3) only.
+TEST(IntersectionGuard, ANeighbourLeftCorrectedBesideAVertexTakenBackIsASpike) {
+  RestMesh m;
+  const std::vector<glm::dvec3> base = {{0, 0, 0},      {1, 0, 0},           {1, 0.1, 0},
+                                        {1, -1, 0},     {0.95, -0.4, -0.03}, {1.1, -0.5, -1},
+                                        {0.8, -0.3, -1}};
+  for (const glm::dvec3& p : base)
+    m.positions.push_back(glm::vec3(p));
+  m.triangles = {{0, 1, 3}, {0, 2, 1}, {4, 5, 6}};
+  const std::vector<std::vector<uint32_t>> rings = {{1, 2, 3}, {0, 2, 3}, {0, 1}, {0, 1},
+                                                    {5, 6},    {4, 6},    {4, 5}};
+  m.neighbours.offsets = {0};
+  for (const std::vector<uint32_t>& r : rings) {
+    m.neighbours.ids.insert(m.neighbours.ids.end(), r.begin(), r.end());
+    m.neighbours.offsets.push_back(static_cast<uint32_t>(m.neighbours.ids.size()));
+  }
+  // The correction lowers the short edge's ends by 0.1: (0, 1, 3) then crosses B's corner.
+  std::vector<glm::dvec3> corrected = base;
+  corrected[1].z = corrected[2].z = -0.1;
+  auto guarded = [&](double limit) {
+    IntersectionGuard guard(m);
+    std::vector<glm::dvec3> p = corrected;
+    std::vector<bool> moved(base.size(), false);
+    guard.apply(base, nullptr, std::vector<bool>(base.size(), false), 0, true, limit, p, moved);
+    return p;
+  };
+  // Without a limit only vertex 1 goes back: edge 1-2 is then 1.41 times its rest length.
+  const std::vector<glm::dvec3> loose = guarded(kNoLimit);
+  EXPECT_EQ(loose[1], base[1]);
+  EXPECT_EQ(loose[2], corrected[2]);
+  const std::vector<glm::dvec3> held = guarded(0.3);
+  EXPECT_EQ(held[1], base[1]);
+  EXPECT_EQ(held[2], base[2]);
+  EXPECT_EQ(held[0], base[0]);
+  EXPECT_EQ(held[3], base[3]);
 }
 
 }  // namespace

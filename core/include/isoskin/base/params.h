@@ -168,15 +168,17 @@ struct CorrectionParams {
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward
   /// the rest one-ring shape carried by the pose, over the folded triangles' vertices and
   /// fold_rings + round rings around them; kept only as far as they add no crossing, a piece
-  /// only where every fold of it came apart and no edge's distortion |l / l0 - 1| passes
-  /// fold_stretch times the worst edge's of the skin it was given (a fold smoothed apart by
-  /// stretching an edge far is a spike), its volume given back. Both modes.
+  /// only where every fold of it came apart and no edge passes max_stretch's limit, its volume
+  /// given back. Both modes.
   bool foldRelaxation = true;
   int foldSpan = 4;
   int foldRings = 0;
   int foldIterations = 1;
   int foldRounds = 5;
-  double foldStretch = 1.25;
+  /// The spike limit: the intersection guard and the fold relaxation leave no edge distortion
+  /// |l / l0 - 1| above max_stretch times the largest of the base skinning's (a vertex taken
+  /// back beside one still corrected, a fold smoothed apart by stretching an edge).
+  double maxStretch = 1.25;
 };
 
 /// Iso-surface tracking (correction.mode = tracking; implicit/iso_tracker.h).

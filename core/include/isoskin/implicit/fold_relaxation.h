@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/implicit/rest_edges.h"
 #include "isoskin/quality/triangle_bvh.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig.h"
@@ -37,15 +38,14 @@ class FoldRelaxation {
   /// vertex of a pair the smoothing made cross (any pair, folds or not, that did not cross
   /// before it) goes back to where the round found it and stays, until no such pair is left.
   /// Last, each connected piece of moved vertices in which, or next to which, a fold is left, or
-  /// with an edge distortion |l / l0 - 1| over `stretch` times the worst edge's at `positions`
-  /// as given, goes back to `positions` as given (and any piece that this makes cross, too), and
-  /// each piece kept gets back the volume its smoothing took (keepVolume, under the same edge
-  /// bound). So the crossings after are a subset of
-  /// those before. Sets relaxed[w] to true for the vertices it moved (and leaves the other
-  /// entries as they were); returns the number of folds it found at the start. Throws
+  /// with an edge distortion |l / l0 - 1| over `stretchLimit` (RestEdges), goes back to `positions`
+  /// as given (and any piece that this makes cross, too), and each piece kept gets back the volume
+  /// its smoothing took (keepVolume, under the same edge bound). So the crossings after are a
+  /// subset of those before. Sets relaxed[w] to true for the vertices it moved (and leaves the
+  /// other entries as they were); returns the number of folds it found at the start. Throws
   /// std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
-               int rounds, double stretch, std::vector<glm::dvec3>& positions,
+               int rounds, double stretchLimit, std::vector<glm::dvec3>& positions,
                std::vector<bool>& relaxed);
 
  private:
@@ -65,16 +65,13 @@ class FoldRelaxation {
   void keepVolume(const std::vector<glm::dvec3>& input, const std::vector<int>& cluster,
                   double worst, std::vector<glm::dvec3>& positions);
 
-  /// The largest edge distortion |l / l0 - 1| around welded vertex w at `positions` (l0 at rest).
-  double worstEdge(size_t w, const std::vector<glm::dvec3>& positions) const;
-
   /// Whether a corner of the pair's second triangle is within `span` edges of the first's.
   bool near(const TrianglePair& pair, int span);
 
   const Rig& rig_;
-  std::vector<uint32_t> representative_;    // per welded vertex, its first file vertex
+  std::vector<uint32_t> representative_;  // per welded vertex, its first file vertex
+  RestEdges edges_;
   std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
-  std::vector<float> restEdge_;             // per one-ring entry: the edge's rest length
   std::vector<glm::uvec3> triangles_;       // welded ids
   VertexRows neighbours_;                   // welded one-rings
   std::vector<TrianglePair> restCrossing_;  // sorted

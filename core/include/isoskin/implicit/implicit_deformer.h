@@ -49,8 +49,8 @@
 //  - then where a piece of skin still crosses itself within fold_span rings (the base skinning's
 //    own folds, which the fields cannot undo: the vertices sit deep in their own fields, where
 //    the gradient is flat), the fold is smoothed toward the rest shape's one-rings, kept only
-//    where every fold of a piece came apart, no edge stretched past fold_stretch times the
-//    worst one given, and never adding a crossing; the volume it took is given back
+//    where every fold of a piece came apart, no edge stretched past the spike limit (max_stretch
+//    times the base's worst), and never adding a crossing; the volume it took is given back
 //    (fold_relaxation.h).
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
