@@ -26,7 +26,7 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
     was[w] = glm::vec3(base[w]);
     moved[w] = now[w] != was[w];
   }
-  if (moved == std::vector<bool>(n, false)) return 0;
+  if (moved == std::vector<bool>(n, false)) return 0;  // (no correction, so no spike either)
   // Every state of the guard lies between `base`, `lastStep` and `positions`: one tree for all
   // rounds.
   std::vector<Box3> boxes = triangleBoxes(now, triangles_);
@@ -56,7 +56,7 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
   std::vector<TrianglePair> pairs = pairsOfMoved(true);
   std::vector<bool> frozen(n);  // taken back once into a new crossing: stays where it was
   std::vector<uint32_t> marked;
-  std::vector<glm::dvec3> previous(n), trial;
+  std::vector<glm::dvec3> previous(n);
   std::vector<int> halved(n, 0);
   int round = 0;
   for (;; ++round) {
@@ -73,38 +73,34 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
       for (uint32_t w : corners)
         if ((!free || !held[w]) && movable(w)) moved[w] = true;
     }
+    // A spike: of an edge past the limit, the end corrected further goes back.
+    const VertexRows& rings = edges_.neighbours();
+    for (size_t w = 0; w < n && rings.vertexCount() == n; ++w)
+      for (uint32_t k = rings.offsets[w]; k < rings.offsets[w + 1]; ++k) {
+        const uint32_t u = rings.ids[k];
+        if (u < w || edges_.at(w, k, positions) <= stretchLimit) continue;
+        const uint32_t far =
+            glm::distance(positions[w], base[w]) >= glm::distance(positions[u], base[u])
+                ? static_cast<uint32_t>(w)
+                : u;
+        if (!frozen[far] && positions[far] != base[far]) moved[far] = true;
+      }
     marked.clear();
     for (size_t w = 0; w < n; ++w)
       if (moved[w]) marked.push_back(static_cast<uint32_t>(w));
     if (marked.empty()) break;
-    // Where the round puts a marked vertex: the last step goes whole; then halve, so a crossing
-    // by a hair costs a hair of the correction; undo in the end.
-    auto target = [&](uint32_t w) {
-      if (lastStep && positions[w] != (*lastStep)[w] && halved[w] == 0) return (*lastStep)[w];
-      return base[w] + (halved[w] < halvings ? 0.5 : 0.0) * (positions[w] - base[w]);
-    };
-    trial = positions;
-    for (uint32_t w : marked)
-      trial[w] = target(w);
-    const VertexRows& rings = edges_.neighbours();
-    for (size_t i = 0; i < marked.size() && rings.vertexCount() == n; ++i) {
-      const uint32_t w = marked[i];
-      for (uint32_t k = rings.offsets[w]; k < rings.offsets[w + 1]; ++k) {
-        const uint32_t u = rings.ids[k];
-        if (moved[u] || frozen[u] || positions[u] == base[u]) continue;
-        if (edges_.at(w, k, trial) <= stretchLimit) continue;
-        moved[u] = true;
-        marked.push_back(u);
-        trial[u] = target(u);
-      }
-    }
-
     // The crossings among the triangles the round moves, before it (for the freeze rule).
     const std::vector<TrianglePair> crossing = pairsOfMoved(!spread);
+    // The last step goes whole; then halve, so a crossing by a hair costs a hair of the
+    // correction; undo in the end.
     for (uint32_t w : marked) {
       previous[w] = positions[w];
-      if (!(lastStep && positions[w] != (*lastStep)[w] && halved[w] == 0)) ++halved[w];
-      positions[w] = trial[w];
+      if (lastStep && positions[w] != (*lastStep)[w] && halved[w] == 0) {
+        positions[w] = (*lastStep)[w];
+      } else {
+        const double keep = halved[w]++ < halvings ? 0.5 : 0.0;
+        positions[w] = base[w] + keep * (positions[w] - base[w]);
+      }
       now[w] = glm::vec3(positions[w]);
     }
     // Unless spreading, a vertex that the move takes into a crossing that neither the round

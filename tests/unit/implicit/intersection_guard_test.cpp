@@ -111,12 +111,13 @@ namespace {
 // Sheet A, flat: triangle (0, 1, 3) and, across edge 0-1, triangle (0, 2, 1), whose edge 1-2 is
 // short (0.1); with its one-rings. Sheet B (4..6): a steep triangle whose top corner lies 0.03
 // under (0, 1, 3) only.
-TEST(IntersectionGuard, ANeighbourLeftCorrectedBesideAVertexTakenBackIsASpike) {
+const std::vector<glm::dvec3> kShortEdgeBase = {
+    {0, 0, 0},           {1, 0, 0},       {1, 0.1, 0},    {1, -1, 0},
+    {0.95, -0.4, -0.03}, {1.1, -0.5, -1}, {0.8, -0.3, -1}};
+
+RestMesh shortEdgeSheets() {
   RestMesh m;
-  const std::vector<glm::dvec3> base = {{0, 0, 0},      {1, 0, 0},           {1, 0.1, 0},
-                                        {1, -1, 0},     {0.95, -0.4, -0.03}, {1.1, -0.5, -1},
-                                        {0.8, -0.3, -1}};
-  for (const glm::dvec3& p : base)
+  for (const glm::dvec3& p : kShortEdgeBase)
     m.positions.push_back(glm::vec3(p));
   m.triangles = {{0, 1, 3}, {0, 2, 1}, {4, 5, 6}};
   const std::vector<std::vector<uint32_t>> rings = {{1, 2, 3}, {0, 2, 3}, {0, 1}, {0, 1},
@@ -126,16 +127,25 @@ TEST(IntersectionGuard, ANeighbourLeftCorrectedBesideAVertexTakenBackIsASpike) {
     m.neighbours.ids.insert(m.neighbours.ids.end(), r.begin(), r.end());
     m.neighbours.offsets.push_back(static_cast<uint32_t>(m.neighbours.ids.size()));
   }
+  return m;
+}
+
+std::vector<glm::dvec3> guardedShortEdge(const std::vector<glm::dvec3>& corrected, int halvings,
+                                         double limit) {
+  IntersectionGuard guard(shortEdgeSheets());
+  std::vector<glm::dvec3> p = corrected;
+  std::vector<bool> moved(p.size(), false);
+  guard.apply(kShortEdgeBase, nullptr, std::vector<bool>(p.size(), false), halvings, true, limit, p,
+              moved);
+  return p;
+}
+
+TEST(IntersectionGuard, ANeighbourLeftCorrectedBesideAVertexTakenBackGoesBackToo) {
+  const std::vector<glm::dvec3>& base = kShortEdgeBase;
   // The correction lowers the short edge's ends by 0.1: (0, 1, 3) then crosses B's corner.
   std::vector<glm::dvec3> corrected = base;
   corrected[1].z = corrected[2].z = -0.1;
-  auto guarded = [&](double limit) {
-    IntersectionGuard guard(m);
-    std::vector<glm::dvec3> p = corrected;
-    std::vector<bool> moved(base.size(), false);
-    guard.apply(base, nullptr, std::vector<bool>(base.size(), false), 0, true, limit, p, moved);
-    return p;
-  };
+  auto guarded = [&](double limit) { return guardedShortEdge(corrected, 0, limit); };
   // Without a limit only vertex 1 goes back: edge 1-2 is then 1.41 times its rest length.
   const std::vector<glm::dvec3> loose = guarded(kNoLimit);
   EXPECT_EQ(loose[1], base[1]);
@@ -145,6 +155,18 @@ TEST(IntersectionGuard, ANeighbourLeftCorrectedBesideAVertexTakenBackIsASpike) {
   EXPECT_EQ(held[2], base[2]);
   EXPECT_EQ(held[0], base[0]);
   EXPECT_EQ(held[3], base[3]);
+}
+
+TEST(IntersectionGuard, ASpikeIsHalvedUntilItsEdgeIsWithinTheLimit) {
+  // Vertex 2 alone corrected 0.1 up: nothing crosses, but edge 1-2 is 1.41 times its length.
+  std::vector<glm::dvec3> corrected = kShortEdgeBase;
+  corrected[2].z = 0.1;
+  EXPECT_EQ(guardedShortEdge(corrected, 3, kNoLimit), corrected);
+  // Halved once: 0.05 up, the edge 1.12 times its length.
+  const std::vector<glm::dvec3> p = guardedShortEdge(corrected, 3, 0.3);
+  EXPECT_DOUBLE_EQ(p[2].z, 0.05);
+  for (size_t w : {0, 1, 3, 4, 5, 6})
+    EXPECT_EQ(p[w], kShortEdgeBase[w]) << w;
 }
 
 }  // namespace

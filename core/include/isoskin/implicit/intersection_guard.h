@@ -35,11 +35,11 @@ class IntersectionGuard {
   /// skin still corrected is taken back in the next round, up to `base` itself: nothing is left
   /// crossing that does not cross in `base`. Without, a vertex that a round takes into a
   /// crossing that neither the round found nor `base` has goes back to where it was and moves no
-  /// more: the guard adds no crossing but the base's own. A vertex taken back takes with it,
-  /// in the same round and step, each corrected neighbour (held or not) whose edge to it would
-  /// pass `stretchLimit` (|l / l0 - 1|, RestEdges; a taken-back vertex beside one still
+  /// more: the guard adds no crossing but the base's own. Spikes are taken back the same way,
+  /// round by round: of an edge whose distortion |l / l0 - 1| passes `stretchLimit`
+  /// (RestEdges), the end corrected further, held or not (a vertex taken back beside one still
   /// corrected is a spike where edges are short). Sets guarded[w] to true for the vertices it
-  /// moved; returns the rounds it made (0: nothing crossed).
+  /// moved; returns the rounds it made (0: nothing crossed or spiked).
   int apply(const std::vector<glm::dvec3>& base, const std::vector<glm::dvec3>* lastStep,
             const std::vector<bool>& held, int halvings, bool spread, double stretchLimit,
             std::vector<glm::dvec3>& positions, std::vector<bool>& guarded);
