@@ -29,7 +29,9 @@ ImportLimitsDialog::ImportLimitsDialog(RigDocument& doc, QWidget* parent)
   auto* note = new QLabel(
       "Model files are read in a separate process that stops at these limits: the wall clock "
       "allows 1.5 times the CPU time. They apply to the next file opened and are kept; "
-      "--import-memory and --import-seconds override them for one session.",
+      // Non-breaking hyphens (U+2011): the option names do not break across lines.
+      "\u2011\u2011import\u2011memory and \u2011\u2011import\u2011seconds override them for one "
+      "session.",
       this);
   note->setWordWrap(true);
 
