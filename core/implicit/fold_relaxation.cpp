@@ -251,31 +251,23 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
   if (clusters <= 0) return;
   // A triangle's moved corners are one-ring neighbours, so of one piece; every triangle around
   // a moved vertex is in its piece's list.
-  std::vector<std::vector<uint32_t>> pieceTriangles(static_cast<size_t>(clusters));
+  // The piece and its input share their border: the volume between them is the difference of
+  // the signed volumes under the piece's triangles.
+  std::vector<std::vector<glm::uvec3>> pieceTriangles(static_cast<size_t>(clusters));
+  std::vector<bool> tested(triangles_.size(), false);
   for (size_t t = 0; t < triangles_.size(); ++t)
     for (int k = 0; k < 3; ++k)
       if (cluster[triangles_[t][k]] >= 0) {
-        pieceTriangles[static_cast<size_t>(cluster[triangles_[t][k]])].push_back(
-            static_cast<uint32_t>(t));
+        pieceTriangles[static_cast<size_t>(cluster[triangles_[t][k]])].push_back(triangles_[t]);
+        tested[t] = true;
         break;
       }
-  // The piece and its input share their border, so the difference of their shares of the
-  // enclosed volume (divergence theorem) is the volume between them.
-  auto sixVolume = [&](const std::vector<uint32_t>& tris, const std::vector<glm::dvec3>& p) {
-    double six = 0.0;
-    for (const uint32_t t : tris) {
-      const glm::uvec3& c = triangles_[t];
-      six += glm::dot(p[c.x], glm::cross(p[c.y], p[c.z]));
-    }
-    return six;
-  };
   const std::vector<glm::dvec3> relaxed = positions;
   // Along the smoothed skin's normal, as far as the smoothing moved the vertex: the volume goes
   // back where it was taken, and nothing moves at the piece's border.
   std::vector<glm::dvec3> move(n, glm::dvec3(0.0));
-  for (const std::vector<uint32_t>& tris : pieceTriangles)
-    for (const uint32_t t : tris) {
-      const glm::uvec3& c = triangles_[t];
+  for (const std::vector<glm::uvec3>& tris : pieceTriangles)
+    for (const glm::uvec3& c : tris) {
       const glm::dvec3 a = glm::cross(relaxed[c.y] - relaxed[c.x], relaxed[c.z] - relaxed[c.x]);
       for (int k = 0; k < 3; ++k)
         move[c[k]] += a;
@@ -285,10 +277,6 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
     move[w] = cluster[w] < 0 || len == 0.0 ? glm::dvec3(0.0)
                                            : move[w] * (glm::length(relaxed[w] - input[w]) / len);
   }
-  std::vector<bool> tested(triangles_.size(), false);
-  for (const std::vector<uint32_t>& tris : pieceTriangles)
-    for (const uint32_t t : tris)
-      tested[t] = true;
   std::vector<glm::vec3> now(relaxed.begin(), relaxed.end());
   const std::vector<TrianglePair> kept = crossings(now, tested);  // a subset of the initial ones
   // A vertex of a pair that the volume step makes cross (and the relaxed skin did not) stays
@@ -297,19 +285,17 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
   for (;;) {
     for (size_t c = 0; c < pieceTriangles.size(); ++c) {
       if (!pending[c]) continue;
-      const std::vector<uint32_t>& tris = pieceTriangles[c];
-      auto sixAt = [&](double s) {
-        for (const uint32_t t : tris)
-          for (int k = 0; k < 3; ++k) {
-            const uint32_t w = triangles_[t][k];
-            positions[w] = relaxed[w] + s * move[w];
-          }
-        return sixVolume(tris, positions);
+      const std::vector<glm::uvec3>& tris = pieceTriangles[c];
+      auto volumeAt = [&](double s) {
+        for (const glm::uvec3& t : tris)
+          for (int k = 0; k < 3; ++k)
+            positions[t[k]] = relaxed[t[k]] + s * move[t[k]];
+        return signedVolume(tris, positions);
       };
-      const double goal = sixVolume(tris, input), start = sixVolume(tris, relaxed);
+      const double goal = signedVolume(tris, input), start = signedVolume(tris, relaxed);
       // Out when the smoothing took volume, in when it gave some, at most by its own moves.
       const double end = start < goal ? 1.0 : -1.0;
-      solveMonotone(sixAt, 0.0, start, end, sixAt(end), goal);
+      solveMonotone(volumeAt, 0.0, start, end, volumeAt(end), goal);
     }
     for (size_t w = 0; w < n; ++w)
       now[w] = glm::vec3(positions[w]);

@@ -376,7 +376,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     volumeGuard_->bulge(base, held, c.volumeBulgeRings, positions_);
   }
   // No stage after the march stretches an edge far past the base skinning's worst: a spike.
-  const double stretchLimit = c.maxStretch * intersectionGuard_->edges().worst(base);
+  const double stretchLimit = c.intersectionGuard || c.foldRelaxation
+                                  ? c.maxStretch * intersectionGuard_->edges().worst(base)
+                                  : 0.0;
   if (c.intersectionGuard)
     intersectionGuard_->apply(base, unbulged.empty() ? nullptr : &unbulged, held,
                               c.intersectionHalvings, c.mode == CorrectionMode::Stateless,

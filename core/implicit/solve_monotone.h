@@ -4,8 +4,22 @@
 // field of moves and look for the s that gives it a target volume.
 
 #include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 namespace isoskin {
+
+/// The signed volume under `triangles` at `p` (divergence theorem: the enclosed volume of a
+/// closed piece; between two open pieces that share their border, the difference is the volume
+/// between them).
+inline double signedVolume(const std::vector<glm::uvec3>& triangles,
+                           const std::vector<glm::dvec3>& p) {
+  double six = 0.0;
+  for (const glm::uvec3& c : triangles)
+    six += glm::dot(p[c.x], glm::cross(p[c.y], p[c.z]));
+  return six / 6.0;
+}
 
 /// The s in [a, b] where f(s) = target, for f monotone on [a, b] with fa = f(a) and fb = f(b):
 /// a when fa is already at the target or f moves away from it, b when f(b) falls short of it,

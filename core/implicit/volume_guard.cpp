@@ -9,14 +9,6 @@
 namespace isoskin {
 namespace {
 
-double volumeOf(const std::vector<glm::uvec3>& triangles, const std::vector<glm::dvec3>& p) {
-  double six = 0.0;  // six times the signed volume (divergence theorem)
-  for (const glm::uvec3& c : triangles) {
-    six += glm::dot(p[c.x], glm::cross(p[c.y], p[c.z]));
-  }
-  return six / 6.0;
-}
-
 bool anyPositive(const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(), [](double x) { return x > 0.0; });
 }
@@ -40,7 +32,7 @@ VolumeGuard::VolumeGuard(const RestMesh& mesh) : neighbours_(mesh.neighbours) {
   }
   std::vector<glm::dvec3> rest(mesh.positions.begin(), mesh.positions.end());
   for (const std::vector<glm::uvec3>& tris : triangles_)
-    restVolume_.push_back(volumeOf(tris, rest));
+    restVolume_.push_back(signedVolume(tris, rest));
 }
 
 std::vector<glm::dvec3> VolumeGuard::areaNormals(const std::vector<glm::dvec3>& base,
@@ -67,9 +59,9 @@ void VolumeGuard::moveTowards(size_t k, double target, const std::vector<glm::dv
     for (const glm::uvec3& c : tris)
       for (uint32_t v : {c.x, c.y, c.z})
         positions[v] = start[v] + t * move[v];
-    return volumeOf(tris, positions);
+    return signedVolume(tris, positions);
   };
-  solveMonotone(volumeAt, 0.0, volumeOf(tris, start), 1.0, volumeAt(1.0), target);
+  solveMonotone(volumeAt, 0.0, signedVolume(tris, start), 1.0, volumeAt(1.0), target);
 }
 
 void VolumeGuard::checkSizes(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
@@ -83,7 +75,7 @@ std::vector<double> VolumeGuard::deficits(const std::vector<double>& targets,
                                           const std::vector<glm::dvec3>& positions) const {
   std::vector<double> deficit(triangles_.size());
   for (size_t k = 0; k < triangles_.size(); ++k)
-    deficit[k] = targets[k] - volumeOf(triangles_[k], positions);
+    deficit[k] = targets[k] - signedVolume(triangles_[k], positions);
   return deficit;
 }
 
@@ -112,7 +104,7 @@ void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<b
   checkSizes(base, held, positions);
   std::vector<double> target = restVolume_;  // the correction takes no volume the base keeps
   for (size_t k = 0; k < triangles_.size(); ++k)
-    target[k] = std::min(target[k], volumeOf(triangles_[k], base));
+    target[k] = std::min(target[k], signedVolume(triangles_[k], base));
   const std::vector<double> deficit = deficits(target, positions);
   if (rings <= 0 || !anyPositive(deficit)) return;
   const size_t n = positions.size();
