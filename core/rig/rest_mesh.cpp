@@ -208,7 +208,10 @@ std::shared_ptr<const RestMesh> restMeshOf(const Rig& rig) {
 }
 
 void weldAndBuildMesh(Rig& rig, std::vector<std::string>& warnings) {
-  rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal());
+  // Only seam duplicates weld: coincident vertices with the same skin.
+  const bool weighted = rig.weights.vertexCount() == rig.vertexCount();
+  rig.welding = weldByPosition(rig.restPositions, 1e-6f * rig.boundingDiagonal(),
+                               weighted ? &rig.weights : nullptr);
   rig.mesh.reset();
   for (const glm::uvec3& t : rig.triangles)
     if (t.x >= rig.vertexCount() || t.y >= rig.vertexCount() || t.z >= rig.vertexCount()) return;

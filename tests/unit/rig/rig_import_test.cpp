@@ -23,7 +23,7 @@ struct Expected {
   size_t triangles;
   size_t joints;
   size_t clips;
-  size_t welded;  // ours, by position: V - E + F = 2 for the closed ones
+  size_t welded;  // ours, by position and skin: V - E + F = 2 for the closed ones
 };
 
 const Expected kModels[] = {
@@ -36,7 +36,8 @@ const Expected kModels[] = {
     {"cesium_man/cesium_man.gltf", 3273, 4672, 19, 1, 2338},
     {"cesium_man/CesiumMan.dae", 14016, 4672, 19, 1, 2338},
     {"pab_generic_man/arnaud.fbx", 20010, 6670, 53, 0, 3337},
-    {"quaternius_robot/robot.glb", 7218, 3238, 43, 14, 1806},
+    // The robot: 14 points where plates of different bones touch stay two vertices each.
+    {"quaternius_robot/robot.glb", 7218, 3238, 43, 14, 1820},
     {"mannequiny/mannequiny.glb", 12597, 13832, 45, 10, 7136},
 };
 

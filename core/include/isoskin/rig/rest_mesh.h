@@ -99,9 +99,10 @@ RestMesh buildRestMesh(const Rig& rig);
 /// pointer for as long as they use the arrays.
 std::shared_ptr<const RestMesh> restMeshOf(const Rig& rig);
 
-/// Welds the rig's seam duplicates by position (1e-6 of the bounding diagonal, weld.h) and
-/// builds its rest mesh into rig.mesh, appending topologyWarnings to `warnings`. Where a
-/// triangle indexes a missing vertex it leaves rig.mesh empty (validateRig reports it).
+/// Welds the rig's seam duplicates (coincident within 1e-6 of the bounding diagonal, with the
+/// same skin, weld.h) and builds its rest mesh into rig.mesh, appending topologyWarnings to
+/// `warnings`. Where a triangle indexes a missing vertex it leaves rig.mesh empty (validateRig
+/// reports it).
 void weldAndBuildMesh(Rig& rig, std::vector<std::string>& warnings);
 
 }  // namespace isoskin
