@@ -52,6 +52,7 @@ void Scene::Impl::rebuild() {
   buildCulling();
   buildCorrections();
   applyVisibility();
+  matchProjection();
   updateClipping();
 }
 

@@ -35,6 +35,9 @@ struct Box {
   }
 };
 
+/// The perspective camera's vertical view angle (degrees).
+constexpr double kViewAngle = 30.0;
+
 struct Scene::Impl {
   SceneInput in;
   LayerSet layers = LayerSet::defaults();
@@ -74,6 +77,9 @@ struct Scene::Impl {
   void buildCulling();
   void buildCorrections();
   void applyVisibility();
+  /// Parallel projection while meshes are shown side by side, perspective for one mesh
+  /// (scene_camera.cpp); called by frameCamera and rebuild.
+  void matchProjection();
   void updateClipping() {
     double b[6];
     box.toVtk(b, 0.1f * diag);

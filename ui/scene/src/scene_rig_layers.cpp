@@ -61,6 +61,7 @@ void Scene::Impl::buildMeshes() {
         top = std::max(top, glm::dot(p + offset, up));
       const glm::vec3 at = centre + up * (top - glm::dot(centre, up) + 0.06f * diag);
       label->SetPosition(at.x, at.y, at.z);
+      box.add(at + up * (0.05f * diag));  // framed with the text it anchors
       label->GetTextProperty()->SetFontSize(20);
       label->GetTextProperty()->SetJustificationToCentered();
       label->GetTextProperty()->SetColor(1.0, 1.0, 1.0);

@@ -31,7 +31,9 @@ class Scene {
   void setHighlightedVertex(int vertex);
 
   /// Points the camera along the input's view hints and fits the model's box (meshes side by
-  /// side, skeleton, iso-surfaces) to the attached window's aspect.
+  /// side, skeleton, iso-surfaces) to the attached window's aspect. Meshes side by side are seen
+  /// in parallel projection (a perspective camera would see each from another side), one mesh
+  /// in perspective; setInput switches when the count changes.
   void frameCamera();
 
   /// The vertex of meshes[0] nearest to the surface point under display position (x, y)
