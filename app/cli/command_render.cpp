@@ -104,10 +104,10 @@ Command addRenderCommand(CLI::App& app) {
     const ui::LayerSet layers = parseLayers(o->layers);
     const std::vector<std::string> methods = splitCommas(o->method);
     if ((layers[ui::Layer::Correction] || layers[ui::Layer::StopReasons]) &&
-        methods.front() != "implicit")
+        std::find(methods.begin(), methods.end(), "implicit") == methods.end())
       throw InputError("--layers",
                        "the correction and stops layers show the implicit deformer's "
-                       "per-vertex corrections: give --method implicit first");
+                       "per-vertex corrections: give --method implicit (alone or beside another)");
     ImplicitSkinningParams params = loadParamsOption(o->params);
     if (o->h >= 0.0) params.sampling.h = o->h;
     if (o->resolution > 0) params.field.resolution = o->resolution;
@@ -138,12 +138,14 @@ Command addRenderCommand(CLI::App& app) {
     }
     std::vector<ui::MeshInstance> meshes;
     std::vector<Correction> corrections;
+    size_t corrected = 0;
     for (const std::string& method : methods) {
       if (method == "implicit") {
         ImplicitDeformer deformer(posed.rig, *baked, params);
         std::vector<glm::vec3> positions;
         deformPosed(deformer, posed, positions);
-        if (meshes.empty()) corrections = deformer.lastCorrections();
+        corrections = deformer.lastCorrections();
+        corrected = meshes.size();
         meshes.push_back({"implicit", std::move(positions)});
       } else {
         meshes.push_back(
@@ -151,6 +153,7 @@ Command addRenderCommand(CLI::App& app) {
       }
     }
     ui::SceneInput input = ui::makeRigScene(posed.rig, posed.pose, std::move(meshes), fields.get());
+    input.correctedMesh = corrected;
     ui::setCorrections(input, corrections);
     if (!o->bone.empty()) {
       for (size_t b = 0; b < input.bones.size(); ++b)

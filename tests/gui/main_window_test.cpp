@@ -211,6 +211,41 @@ class MainWindowTest : public QObject {
     QCOMPARE(w->sceneInput().highlightedVertex, w->highlightedVertex());
   }
 
+  void sideBySideTheDiagnosticsFollowTheImplicitMesh() {
+    bentArm();
+    const std::vector<isoskin::Correction> alone = w->corrections();
+    QVERIFY(!alone.empty());
+    w->setMethod("lbs|implicit");
+    QCOMPARE(w->sceneInput().meshes.size(), size_t(2));
+    QCOMPARE(w->sceneInput().correctedMesh, size_t(1));
+    QCOMPARE(w->corrections().size(), alone.size());
+    size_t target = 0;
+    for (size_t v = 0; v < alone.size(); ++v) {
+      QCOMPARE(w->corrections()[v].magnitude, alone[v].magnitude);
+      if (alone[v].magnitude > alone[target].magnitude) target = v;
+    }
+    // The largest correction is picked on the implicit mesh, the right one of the two.
+    w->viewportImage();
+    const QPoint at = w->vertexPosition(static_cast<int>(target));
+    QVERIFY(at.x() > w->viewportWidget()->width() / 2);
+    clickAt(w->viewportWidget(), at);
+    const int got = w->highlightedVertex();
+    QVERIFY(got >= 0);
+    QVERIFY((w->vertexPosition(got) - at).manhattanLength() < 12);
+    // The correction layer colours that mesh: the right half changes, the left does not.
+    w->layerAction(Layer::Correction)->setChecked(false);
+    const QImage plain = w->viewportImage();
+    w->layerAction(Layer::Correction)->setChecked(true);
+    const QImage coloured = w->viewportImage();
+    const int half = plain.width() / 2;
+    QVERIFY(differingPixels(plain.copy(half, 0, half, plain.height()),
+                            coloured.copy(half, 0, half, coloured.height())) > 500);
+    QCOMPARE(differingPixels(plain.copy(0, 0, half, plain.height()),
+                             coloured.copy(0, 0, half, coloured.height())),
+             0);
+    w->layerAction(Layer::Correction)->setChecked(false);
+  }
+
   void aRebakeCanBeCancelledAndTheUiKeepsRunning() {
     QVERIFY(waitForBake(*w));
     QVERIFY(w->hasFields());

@@ -73,6 +73,10 @@ isoskin_render_test(arm_bend120_lbs_implicit render THRESHOLD 0.005
                     ARGS default ${bend} --method lbs,implicit --resolution 32 ${small})
 isoskin_render_test(arm_bend120_implicit_correction render THRESHOLD 0.005
                     ARGS default ${bend} ${implicit} --layers mesh,correction ${small})
+# Side by side, the correction colours the implicit mesh, wherever it stands.
+isoskin_render_test(arm_bend120_lbs_implicit_correction render THRESHOLD 0.005
+                    ARGS default ${bend} --method lbs,implicit --resolution 32
+                    --layers mesh,correction ${small})
 isoskin_render_test(arm_figure3_implicit plot THRESHOLD 0.005
                     ARGS default ${bend} --values implicit --resolution 32 --size 640x300)
 isoskin_render_test(arm_bend120_implicit_stops render THRESHOLD 0.005

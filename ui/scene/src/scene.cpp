@@ -32,6 +32,7 @@ void Scene::Impl::rebuild() {
   for (auto& p : props)
     p.clear();
   primary = primaryCorrection = nullptr;
+  primaryOffset = glm::vec3(0.0f);
   box = Box();
   for (const MeshInstance& m : in.meshes) {
     if (m.positions.size() != (in.meshes.front().positions.size()))

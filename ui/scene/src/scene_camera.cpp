@@ -1,4 +1,4 @@
-// Scene: the camera framing of the model and picking on the first mesh.
+// Scene: the camera framing of the model and picking on the corrected mesh.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -76,14 +76,14 @@ int Scene::pickVertex(double x, double y) {
   double world[3];
   picker->GetPickPosition(world);
   const glm::vec3 hit(world[0], world[1], world[2]);
-  const std::vector<glm::vec3>& pos = m.in.meshes.front().positions;
+  const std::vector<glm::vec3>& pos = m.correctedPositions();
   const glm::uvec3 tri = m.in.triangles.at(static_cast<size_t>(picker->GetCellId()));
   int best = -1;
   float bestDist = std::numeric_limits<float>::max();
   for (int k = 0; k < 3; ++k) {
     const uint32_t v = tri[k];
     if (v >= pos.size()) continue;
-    const float dv = glm::distance(pos[v], hit);
+    const float dv = glm::distance(pos[v] + m.primaryOffset, hit);
     if (dv < bestDist) {
       bestDist = dv;
       best = static_cast<int>(v);
@@ -95,9 +95,9 @@ int Scene::pickVertex(double x, double y) {
 bool Scene::vertexDisplayPosition(int vertex, double& x, double& y) {
   Impl& m = *impl_;
   if (m.in.meshes.empty() || vertex < 0 ||
-      static_cast<size_t>(vertex) >= m.in.meshes.front().positions.size())
+      static_cast<size_t>(vertex) >= m.correctedPositions().size())
     return false;
-  const glm::vec3 p = m.in.meshes.front().positions[static_cast<size_t>(vertex)];
+  const glm::vec3 p = m.correctedPositions()[static_cast<size_t>(vertex)] + m.primaryOffset;
   m.renderer->SetWorldPoint(p.x, p.y, p.z, 1.0);
   m.renderer->WorldToDisplay();
   double out[3];

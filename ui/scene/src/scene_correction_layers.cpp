@@ -1,4 +1,4 @@
-// Scene layers of the correction: the first mesh coloured by correction magnitude with its
+// Scene layers of the correction: the corrected mesh coloured by correction magnitude with its
 // scalar bar, the stop reasons with their legend, and the highlighted vertex.
 #include <algorithm>
 
@@ -20,7 +20,7 @@
 namespace isoskin::ui {
 
 void Scene::Impl::buildCorrections() {
-  const size_t n = in.meshes.empty() ? 0 : in.meshes.front().positions.size();
+  const size_t n = in.meshes.empty() ? 0 : correctedPositions().size();
   if (n > 0 && in.correctionMagnitude.size() == n && primary != nullptr) {
     vtkPolyData* surface = vtkPolyDataMapper::SafeDownCast(primary->GetMapper())->GetInput();
     vtkNew<vtkPolyData> coloured;
@@ -65,7 +65,9 @@ void Scene::Impl::buildCorrections() {
     add(Layer::Correction, bar);
   }
   if (n > 0 && in.stopReasons.size() == n) {
-    vtkSmartPointer<vtkPolyData> poly = vertexPoly(makePoints(in.meshes.front().positions));
+    glm::mat4 shift(1.0f);
+    shift[3] = glm::vec4(primaryOffset, 1.0f);
+    vtkSmartPointer<vtkPolyData> poly = vertexPoly(makePoints(correctedPositions(), shift));
     vtkSmartPointer<vtkUnsignedCharArray> rgb = colourArray(n);
     for (size_t i = 0; i < n; ++i)
       setTuple(rgb, i, stopReasonColour(in.stopReasons[i]));
@@ -90,7 +92,8 @@ void Scene::Impl::buildCorrections() {
     add(Layer::StopReasons, legend);
   }
   if (in.highlightedVertex >= 0 && static_cast<size_t>(in.highlightedVertex) < n) {
-    const glm::vec3 p = in.meshes.front().positions[static_cast<size_t>(in.highlightedVertex)];
+    const glm::vec3 p =
+        correctedPositions()[static_cast<size_t>(in.highlightedVertex)] + primaryOffset;
     vtkNew<vtkSphereSource> sphere;
     sphere->SetCenter(p.x, p.y, p.z);
     sphere->SetRadius(0.015 * diag);

@@ -45,10 +45,19 @@ struct Scene::Impl {
   vtkNew<vtkRenderer> overlay;  // layer 1: the skeleton and the highlight, never hidden
   vtkRenderWindow* window = nullptr;
   std::array<std::vector<vtkSmartPointer<vtkProp>>, kLayerCount> props;
-  vtkSmartPointer<vtkActor> primary;  // meshes[0]: shown with the mesh or the correction layer
+  // The corrected mesh (SceneInput::correctedMesh): shown with the mesh or the correction layer,
+  // and where it is drawn (its side-by-side shift).
+  vtkSmartPointer<vtkActor> primary;
   vtkSmartPointer<vtkActor> primaryCorrection;  // the same surface coloured by magnitude
+  glm::vec3 primaryOffset{0.0f};
   Box box;
   float diag = 1.0f;
+  size_t correctedIndex() const {
+    return in.correctedMesh < in.meshes.size() ? in.correctedMesh : 0;
+  }
+  const std::vector<glm::vec3>& correctedPositions() const {
+    return in.meshes[correctedIndex()].positions;
+  }
 
   Impl();
 

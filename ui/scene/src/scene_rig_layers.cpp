@@ -46,8 +46,9 @@ void Scene::Impl::buildMeshes() {
     vtkSmartPointer<vtkActor> actor = surfaceActor(poly);
     setColour(actor->GetProperty(), kSkin);
     actor->GetProperty()->SetOpacity(in.meshOpacity);
-    if (i == 0) {
+    if (i == correctedIndex()) {
       primary = actor;
+      primaryOffset = offset;
       renderer->AddViewProp(actor);
     } else {
       add(Layer::Mesh, actor);

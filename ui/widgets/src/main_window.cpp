@@ -41,14 +41,16 @@ constexpr int kMaxRecent = 8;
 }  // namespace
 
 // The viewport shows the document's scene and layers; the first scene of a
-// model is framed.
+// model is framed, and so is a change between one mesh and several.
 void MainWindow::Impl::wireViewport() {
   viewport->onVertexPicked = [this](int v) { doc->highlightVertex(v); };
   connect(doc.get(), &RigDocument::sceneChanged, self, [this](bool newModel) {
     Scene& scene = viewport->scene();
+    // One mesh or several side by side frame differently: the second would start off screen.
+    const bool sideBySide = scene.input().meshes.size() > 1;
     scene.setInput(doc->sceneInput());
     scene.setLayers(doc->layers());
-    if (newModel)
+    if (newModel || sideBySide != (scene.input().meshes.size() > 1))
       self->frameModel();
     else
       viewport->render();

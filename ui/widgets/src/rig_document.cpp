@@ -35,6 +35,7 @@ void RigDocument::Impl::updateScene() {
   if (rig == nullptr) return;
   const Pose pose = currentPose();
   std::vector<MeshInstance> meshes;
+  size_t corrected = 0;
   corrections.clear();
   note.clear();
   for (const QString& m : method.split('|')) {
@@ -43,7 +44,8 @@ void RigDocument::Impl::updateScene() {
         MeshInstance mesh{"implicit", {}};
         try {
           deformer->deform(pose, mesh.positions);
-          if (meshes.empty()) corrections = deformer->lastCorrections();
+          corrections = deformer->lastCorrections();
+          corrected = meshes.size();
           meshes.push_back(std::move(mesh));
           continue;
         } catch (const std::exception& e) {
@@ -59,6 +61,7 @@ void RigDocument::Impl::updateScene() {
     }
   }
   shown = makeRigScene(*rig, pose, std::move(meshes), haveGeometry ? &geometry : nullptr);
+  shown.correctedMesh = corrected;
   setCorrections(shown, corrections);
   shown.selectedBone = selectedBone;
   shown.highlightedVertex = highlighted;
@@ -241,7 +244,7 @@ int RigDocument::selectedBone() const {
 void RigDocument::highlightVertex(int vertex) {
   const int n = impl_->shown.meshes.empty()
                     ? 0
-                    : static_cast<int>(impl_->shown.meshes.front().positions.size());
+                    : static_cast<int>(impl_->shown.meshes.front().positions.size());  // all alike
   impl_->highlighted = vertex >= 0 && vertex < n ? vertex : -1;
   impl_->shown.highlightedVertex = impl_->highlighted;
   emit vertexHighlighted(impl_->highlighted);

@@ -36,11 +36,13 @@ class Scene {
   /// in perspective; setInput switches when the count changes.
   void frameCamera();
 
-  /// The vertex of meshes[0] nearest to the surface point under display position (x, y)
+  /// The vertex of the corrected mesh (SceneInput::correctedMesh) nearest to the surface point
+  /// under display position (x, y)
   /// (VTK display pixels: origin bottom left), or -1 when the mesh is not hit. Needs a
   /// rendered window.
   int pickVertex(double x, double y);
-  /// Where vertex `vertex` of meshes[0] is drawn (display pixels); false when it does not exist.
+  /// Where vertex `vertex` of the corrected mesh is drawn (display pixels); false when it does
+  /// not exist.
   bool vertexDisplayPosition(int vertex, double& x, double& y);
 
   /// Adds the scene's renderers (the main one and the skeleton overlay on layer 1) to a

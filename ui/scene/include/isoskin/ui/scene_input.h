@@ -115,12 +115,15 @@ struct SceneInput {
   std::vector<BoneSurface> isoSurfaces;
   std::vector<BoneSamples> samples;
   std::vector<BoneCulling> culling;
-  std::vector<float> correctionMagnitude;  // per vertex of meshes[0], model units; or empty
+  /// The mesh the correction layers, the highlighted vertex and picking refer to (the implicit
+  /// one when methods are side by side); an index past the end reads as 0.
+  size_t correctedMesh = 0;
+  std::vector<float> correctionMagnitude;  // per vertex of that mesh, model units; or empty
   float correctionRange = 0.0f;            // colour-map maximum; 0: the largest magnitude
-  std::vector<StopReason> stopReasons;     // per vertex of meshes[0], or empty
+  std::vector<StopReason> stopReasons;     // per vertex of that mesh, or empty
 
   int selectedBone = -1;       // >= 0: only this bone's surface, samples and slab are shown
-  int highlightedVertex = -1;  // >= 0: marked on meshes[0]
+  int highlightedVertex = -1;  // >= 0: marked on the corrected mesh
   float isoOpacity = 0.5f;
   float meshOpacity = 1.0f;
 
@@ -133,8 +136,8 @@ struct SceneInput {
 /// Per-bone colour (RGB in [0, 1]) from a fixed palette, cycling.
 glm::vec3 boneColour(int bone);
 
-/// Fills the correction layers (magnitude and stop reason per vertex of meshes[0]) from the
-/// deformer's records; an empty vector clears them.
+/// Fills the correction layers (magnitude and stop reason per vertex of the corrected mesh) from
+/// the deformer's records; an empty vector clears them.
 void setCorrections(SceneInput& scene, const std::vector<Correction>& corrections);
 
 }  // namespace isoskin::ui
