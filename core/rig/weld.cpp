@@ -1,6 +1,5 @@
 #include "isoskin/rig/weld.h"
 
-#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 

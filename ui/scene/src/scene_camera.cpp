@@ -36,15 +36,15 @@ void Scene::frameCamera() {
     const int* size = impl_->window->GetSize();
     if (size[0] > 0 && size[1] > 0) aspect = static_cast<double>(size[0]) / size[1];
   }
-  const double t = std::tan(0.5 * kViewAngle * 3.14159265358979 / 180.0);
+  const double t = std::tan(0.5 * glm::radians(kViewAngle));
   const double margin = 1.12;
   const double dist = wd + margin * std::max(wu / t, wr / (t * aspect)) + 1e-6 * impl_->diag;
   cam->SetViewAngle(kViewAngle);
   cam->SetFocalPoint(c.x, c.y, c.z);
   cam->SetPosition(c.x - dist * d.x, c.y - dist * d.y, c.z - dist * d.z);
   cam->SetViewUp(u.x, u.y, u.z);
+  impl_->matchProjection();  // first: a switch to parallel sets a scale of its own
   cam->SetParallelScale(margin * std::max<double>(wu, wr / aspect));
-  impl_->matchProjection();
   impl_->updateClipping();
 }
 
@@ -56,7 +56,7 @@ void Scene::Impl::matchProjection() {
   const bool parallel = in.meshes.size() > 1;
   if ((cam->GetParallelProjection() != 0) == parallel) return;
   // The same height at the focal point in either projection, so the switch keeps the view.
-  const double t = std::tan(0.5 * cam->GetViewAngle() * 3.14159265358979 / 180.0);
+  const double t = std::tan(0.5 * glm::radians(cam->GetViewAngle()));
   if (parallel) cam->SetParallelScale(cam->GetDistance() * t);
   cam->SetParallelProjection(parallel);
 }

@@ -37,9 +37,8 @@ class Scene {
   void frameCamera();
 
   /// The vertex of the corrected mesh (SceneInput::correctedMesh) nearest to the surface point
-  /// under display position (x, y)
-  /// (VTK display pixels: origin bottom left), or -1 when the mesh is not hit. Needs a
-  /// rendered window.
+  /// under display position (x, y) (VTK display pixels: origin bottom left), or -1 when the
+  /// mesh is not hit. Needs a rendered window.
   int pickVertex(double x, double y);
   /// Where vertex `vertex` of the corrected mesh is drawn (display pixels); false when it does
   /// not exist.
