@@ -43,6 +43,7 @@ add_library(isoskin_core
   fields/poisson_subset.cpp
   fields/rest_fit.cpp
   implicit/contact_smoothing.cpp
+  implicit/arap_target.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp
   implicit/field_composition.cpp

@@ -47,6 +47,13 @@ struct Choices<CorrectionMode> {
   static constexpr const char* expected = "\"stateless\" or \"tracking\"";
 };
 
+template <>
+struct Choices<RelaxationTarget> {
+  static constexpr std::pair<const char*, RelaxationTarget> list[] = {
+      {"mean_value", RelaxationTarget::MeanValue}, {"arap", RelaxationTarget::Arap}};
+  static constexpr const char* expected = "\"mean_value\" or \"arap\"";
+};
+
 template <class E>
 const char* choiceName(E value) {
   for (const auto& c : Choices<E>::list)
@@ -99,6 +106,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "max_iterations", p.correction.maxIterations, Range<int>{0, 10000});
   v("correction", "bisection_steps", p.correction.bisectionSteps, Range<int>{0, 50});
   v("correction", "relaxation", p.correction.relaxation);
+  v("correction", "relaxation_target", p.correction.relaxationTarget);
   v("correction", "smoothing_iterations", p.correction.smoothingIterations, Range<int>{0, 100});
   v("correction", "smoothing_rings", p.correction.smoothingRings, Range<int>{0, 20});
   v("correction", "displacement_smoothing", p.correction.displacementSmoothing, Range<int>{0, 100});

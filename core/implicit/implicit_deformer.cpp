@@ -10,6 +10,7 @@
 #include "deformer_state.h"
 #include "for_each_welded.h"
 #include "isoskin/base/error.h"
+#include "isoskin/implicit/arap_target.h"
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/rig/rest_mesh.h"
@@ -55,8 +56,8 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   neighbours_ = mesh->neighbours;
   binding_ = bindSkin(rig, *mesh, *field_, params_.correction);
 
-  const std::vector<glm::dvec3> rest(mesh->positions.begin(), mesh->positions.end());
-  rings_ = meanValueWeights(*mesh, rest, binding_.normals);
+  rest_.assign(mesh->positions.begin(), mesh->positions.end());
+  rings_ = meanValueWeights(*mesh, rest_, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
   intersectionGuard_ = std::make_unique<IntersectionGuard>(*mesh);
   foldRelaxation_ = std::make_unique<FoldRelaxation>(rig_, *mesh);
@@ -80,7 +81,12 @@ void ImplicitDeformer::deform(const Pose& pose, std::vector<glm::vec3>& out) {
 
 void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
                                    std::vector<glm::vec3>& out) {
-  if (tracker_) return tracker_->deformFrame(frame, poseAt, out);
+  deformFrame(frame, poseAt, out, noProgress());
+}
+
+void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
+                                   std::vector<glm::vec3>& out, Progress& progress) {
+  if (tracker_) return tracker_->deformFrame(frame, poseAt, out, progress);
   deform(poseAt(frame), out);
 }
 
@@ -305,6 +311,7 @@ void ImplicitDeformer::relax(std::vector<State>& state) {
   const OneRingWeights& rw = rings_;
   scratch_.resize(positions_.size());
   const double epsilon = params_.correction.epsilon;
+  const bool arap = params_.correction.relaxationTarget == RelaxationTarget::Arap;
   forEachWelded(state.size(), [&](size_t w) {
     State& s = state[w];
     const glm::dvec3 p = positions_[w];
@@ -317,11 +324,15 @@ void ImplicitDeformer::relax(std::vector<State>& state) {
     const double mu = std::clamp(1.0 - e * e * e * e, 0.0, 1.0);
     const double g = glm::length(s.grad);
     if (!(mu > 0.0) || !(g > 0.0) || rw.offsets[w] == rw.offsets[w + 1]) return;
-    // Centroid of the one-ring projected on the tangent plane: the tangential part of
-    // sum_j w_j (p_j - p) (the weights sum to 1).
+    // The target's offset projected on the tangent plane: for the mean-value centroid, the
+    // tangential part of sum_j w_j (p_j - p) (the weights sum to 1).
     glm::dvec3 c(0.0);
-    for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
-      c += rw.weights[k] * (positions_[rw.ids[k]] - p);
+    if (arap) {
+      c = arapOffset(rw, w, rest_, positions_);
+    } else {
+      for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
+        c += rw.weights[k] * (positions_[rw.ids[k]] - p);
+    }
     const glm::dvec3 n = s.grad / g;
     c -= glm::dot(c, n) * n;
     scratch_[w] = p + mu * c;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "isoskin/base/error.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/rig/pose_interpolation.h"
 #include "isoskin/skinning/skinning.h"
@@ -109,26 +110,26 @@ void IsoTracker::step(TrackingState& state, const Pose& pose) {
   state.pose = pose;
 }
 
-void IsoTracker::track(TrackingState& state, const Pose& pose) {
+void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progress) {
   const double turn = largestTurnDegrees(state.pose, pose);
   const int steps =
       std::max(1, static_cast<int>(std::ceil(turn / deformer_.params().tracking.maxStepDegrees)));
   const Pose from = state.pose;
-  for (int i = 1; i <= steps; ++i)
+  for (int i = 1; i <= steps; ++i) {
+    if (progress.wasInterrupted()) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps));
+  }
 }
 
-void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out) {
+void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress) {
   TrackingState state = bindState();
-  track(state, pose);
+  track(state, pose, progress);
   out = std::move(state.positions);
 }
 
-void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) {
-  if (frame < 0) {
-    deform(poseAt(frame), out);
-    return;
-  }
+void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
+                             Progress& progress) {
+  if (frame < 0) return deform(poseAt(frame), out, progress);
   std::vector<Pose> poses(static_cast<size_t>(frame) + 1);
   std::vector<uint64_t> keys(poses.size());
   uint64_t h = kHashSeed;
@@ -151,7 +152,8 @@ void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<g
     state = bindState();
   }
   for (int f = done + 1; f <= frame; ++f) {
-    track(state, poses[static_cast<size_t>(f)]);
+    progress.wasInterrupted(100 * (f - done - 1) / (frame - done));
+    track(state, poses[static_cast<size_t>(f)], progress);
     if (f % kCheckpointEvery == 0 || f == frame)
       cache_[f] = Cached{keys[static_cast<size_t>(f)], state};
   }

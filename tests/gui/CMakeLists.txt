@@ -1,8 +1,8 @@
 # GUI tests (QtTest, label `gui`): the main window on the default rig, layers, timeline, posing,
 # picking, re-bake and cancel, bad files, drag and drop; File > Export animation (export_test);
 # opening a model in the background with Cancel (import_test); File > Import limits
-# (import_limits_test); many models and cancelled re-bakes in a row without the memory growing
-# (churn_test).
+# (import_limits_test); tracking mode in the background (tracking_test); many models and
+# cancelled re-bakes in a row without the memory growing (churn_test).
 # They need an X display; without one they run under `xvfb-run -a` (the wrapper below), so they
 # also run from a plain ctest.
 
@@ -27,6 +27,9 @@ isoskin_gui_test(isoskin_gui_export_test export_test.cpp export)
 isoskin_gui_test(isoskin_gui_import_test import_test.cpp import)
 # File > Import limits: the dialog, the limits kept in QSettings, a tiny one on a real model.
 isoskin_gui_test(isoskin_gui_import_limits_test import_limits_test.cpp import_limits)
+# correction.mode = tracking in the viewport: the worker thread, the core's bytes, a jump back,
+# Cancel, playback.
+isoskin_gui_test(isoskin_gui_tracking_test tracking_test.cpp tracking)
 # 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: the resident
 # memory after the first model grows by at most 50 MB.
 isoskin_gui_test(isoskin_gui_churn_test churn_test.cpp churn)

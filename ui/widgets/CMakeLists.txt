@@ -46,6 +46,8 @@ add_library(isoskin_widgets STATIC
   src/rig_document_import.cpp
   src/timeline_dock.h
   src/timeline_dock.cpp
+  src/tracking_job.h
+  src/tracking_job.cpp
   src/vtk_views.h
   src/vtk_views.cpp
 )

@@ -9,6 +9,7 @@
 #include <tbb/global_control.h>
 
 #include "arm_fixture.h"
+#include "isoskin/base/error.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/default_rig.h"
@@ -89,6 +90,42 @@ TEST(IsoTracker, AChangedSequenceMissesTheCache) {
   std::vector<glm::vec3> heldFresh;
   fresh.deformFrame(30, hold, heldFresh);
   EXPECT_TRUE(sameBytes(held, heldFresh));
+}
+
+// Asks for a stop at its `stopAt`-th poll; records the percentages it is given.
+class StopAfter : public Progress {
+ public:
+  explicit StopAfter(int stopAt) : stopAt_(stopAt) {}
+  bool wasInterrupted(int percent) override {
+    if (percent >= 0) percents.push_back(percent);
+    return ++polls_ >= stopAt_;
+  }
+  std::vector<int> percents;
+
+ private:
+  int stopAt_, polls_ = 0;
+};
+
+TEST(IsoTracker, ACancelledTrackKeepsItsCheckpointsAndResumesToTheSameBytes) {
+  std::vector<glm::vec3> whole;
+  ImplicitDeformer reference(arm().rig, arm().fields, tracking());
+  reference.deformFrame(40, foldAt, whole);
+
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> out;
+  StopAfter stop(60);  // about frame 29, past frame 16's checkpoint (two polls a frame)
+  EXPECT_THROW(d.deformFrame(40, foldAt, out, stop), Cancelled);
+  ASSERT_FALSE(stop.percents.empty());
+  EXPECT_TRUE(std::is_sorted(stop.percents.begin(), stop.percents.end()));
+  EXPECT_LT(stop.percents.back(), 100);
+
+  StopAfter never(1 << 30);
+  d.deformFrame(40, foldAt, out, never);
+  EXPECT_TRUE(sameBytes(out, whole));
+  // It resumed from a checkpoint: fewer frames to go than 41.
+  ASSERT_FALSE(never.percents.empty());
+  EXPECT_EQ(never.percents.front(), 0);
+  EXPECT_LT(never.percents.size(), 41u);
 }
 
 TEST(IsoTracker, LargeStepsAreSubStepped) {

@@ -129,6 +129,25 @@ void MainWindow::Impl::wireExport() {
   });
 }
 
+// A frame that takes long to track (a jump, a changed pose: the way from the nearest state)
+// shows its progress and Cancel in the status bar; the frames of playback end before that.
+void MainWindow::Impl::wireTracking() {
+  trackingStatus = new JobStatus("tracking", "Cancel tracking", self);
+  self->statusBar()->addPermanentWidget(trackingStatus);
+  trackingStatus->onCancel = [this]() { doc->cancelTracking(); };
+  connect(doc.get(), &RigDocument::trackingStateChanged, self, [this, shown = -1]() mutable {
+    if (!doc->isTracking()) {
+      shown = -1;
+      return trackingStatus->end();
+    }
+    if (trackingStatus->isHidden() || doc->trackingFrame() != shown) {
+      shown = doc->trackingFrame();
+      trackingStatus->begin(QString("tracking frame %1").arg(shown), false);
+    }
+    trackingStatus->setPercent(doc->trackingPercent());
+  });
+}
+
 void MainWindow::Impl::buildUi() {
   viewport = new Viewport(self);
   self->setCentralWidget(viewport);
@@ -151,6 +170,7 @@ void MainWindow::Impl::buildUi() {
   wireWindow();
   wireImport();
   wireExport();
+  wireTracking();
   self->setAcceptDrops(true);
   self->statusBar()->showMessage("ready");
 }

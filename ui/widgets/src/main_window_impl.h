@@ -40,6 +40,7 @@ struct MainWindow::Impl {
   QMenu* recentMenu = nullptr;
   JobStatus* importStatus = nullptr;
   JobStatus* exportStatus = nullptr;
+  JobStatus* trackingStatus = nullptr;
   QPointer<QMessageBox> error;
   QPointer<ExportDialog> exportDialog;
   QPointer<ImportLimitsDialog> importLimitsDialog;
@@ -49,6 +50,7 @@ struct MainWindow::Impl {
   void wireWindow();
   void wireImport();
   void wireExport();
+  void wireTracking();
   void buildMenus();
   void showError(const QString& title, const QString& text);
   void addRecent(const QString& file);

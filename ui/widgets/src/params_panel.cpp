@@ -43,6 +43,12 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   base = new QComboBox;
   base->addItems({"dqs", "lbs"});
   base->setToolTip("Base skinning the correction starts from");
+  correction = new QComboBox;
+  correction->setObjectName("correction");
+  correction->addItems({"stateless", "tracking"});
+  correction->setToolTip(
+      "stateless: every frame corrects its base skinning; tracking: every frame starts from the "
+      "previous one along the clip (deep bends keep their contacts), tracked in the background");
   sigma =
       doubleBox(0.01, 1.0, 0.05, 2, "Step of the march p += sigma (iso - f) grad f / |grad f|^2");
   epsilon = doubleBox(1e-6, 0.1, 1e-4, 5, "Converged when |f - iso| < epsilon");
@@ -55,6 +61,7 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("resolution", resolution);
   form->addRow("operator", op);
   form->addRow("base", base);
+  form->addRow("correction", correction);
   form->addRow("step (sigma)", sigma);
   form->addRow("epsilon", epsilon);
   form->addRow("contact (deg)", contact);
@@ -63,7 +70,7 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   auto changed = [this]() {
     if (!updating_ && onChanged) onChanged();
   };
-  for (QComboBox* c : {mode, op, base})
+  for (QComboBox* c : {mode, op, base, correction})
     connect(c, QOverload<int>::of(&QComboBox::currentIndexChanged), this, changed);
   for (QDoubleSpinBox* d : {h, sigma, epsilon, contact, flat})
     connect(d, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
@@ -81,6 +88,7 @@ void ParamsPanel::setParams(const ImplicitSkinningParams& p) {
   resolution->setValue(p.field.resolution);
   op->setCurrentIndex(p.composition.jointOperator == CompositionOperator::Blend ? 0 : 1);
   base->setCurrentIndex(p.correction.base == BaseMethod::Dqs ? 0 : 1);
+  correction->setCurrentIndex(p.correction.mode == CorrectionMode::Tracking ? 1 : 0);
   sigma->setValue(p.correction.sigma);
   epsilon->setValue(p.correction.epsilon);
   contact->setValue(p.correction.contactDegrees);
@@ -98,6 +106,8 @@ ImplicitSkinningParams ParamsPanel::params() const {
   p.composition.jointOperator =
       op->currentIndex() == 0 ? CompositionOperator::Blend : CompositionOperator::Max;
   p.correction.base = base->currentIndex() == 0 ? BaseMethod::Dqs : BaseMethod::Lbs;
+  p.correction.mode =
+      correction->currentIndex() == 1 ? CorrectionMode::Tracking : CorrectionMode::Stateless;
   p.correction.sigma = sigma->value();
   p.correction.epsilon = epsilon->value();
   p.correction.contactDegrees = contact->value();

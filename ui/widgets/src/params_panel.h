@@ -29,6 +29,7 @@ class ParamsPanel : public QWidget {
   QSpinBox* resolution = nullptr;
   QComboBox* op = nullptr;
   QComboBox* base = nullptr;
+  QComboBox* correction = nullptr;  // correction.mode
   QDoubleSpinBox* sigma = nullptr;
   QDoubleSpinBox* epsilon = nullptr;
   QDoubleSpinBox* contact = nullptr;

@@ -31,16 +31,75 @@ Pose RigDocument::Impl::currentPose() const {
   return DocumentPose{clip, fps, rotations}.at(*rig, frame);
 }
 
+void RigDocument::Impl::setDeformer(std::shared_ptr<ImplicitDeformer> d) {
+  tracking.cancel();
+  tracked.reset();
+  trackingFailed.reset();
+  deformer = std::move(d);
+}
+
+bool RigDocument::Impl::tracks() const {
+  return deformer != nullptr && deformerRig == rig &&
+         deformer->params().correction.mode == CorrectionMode::Tracking &&
+         method.split('|').contains("implicit");
+}
+
 void RigDocument::Impl::updateScene() {
   if (rig == nullptr) return;
-  const Pose pose = currentPose();
+  if (!tracks()) return showScene(currentPose(), nullptr);
+  const TrackingRequest want{deformer, rig, DocumentPose{clip, fps, rotations}, frame};
+  if (tracked != nullptr && tracked->request == want) {
+    note.clear();
+    return showScene(currentPose(), tracked.get());
+  }
+  if (trackingFailed && *trackingFailed == want) {
+    note = "implicit failed: " + trackingError;
+    return showScene(currentPose(), nullptr);
+  }
+  tracking.request(want);
+  if (tracked == nullptr) {
+    note = QString("implicit: tracking frame %1, showing its base skinning").arg(frame);
+    return showScene(currentPose(), nullptr);
+  }
+  note = QString("implicit: tracking frame %1, showing frame %2")
+             .arg(frame)
+             .arg(tracked->request.frame);
+  showScene(tracked->request.pose.at(*rig, tracked->request.frame), tracked.get());
+}
+
+void RigDocument::Impl::trackingDone(const TrackedFrame& r) {
+  if (!tracking.isRunning()) emit self->trackingStateChanged();  // else the next one's progress
+  if (r.request.deformer != deformer || r.request.rig != rig) return;  // replaced meanwhile
+  if (r.status == TrackedFrame::Status::Done) {
+    tracked = std::make_shared<const TrackedFrame>(r);
+  } else if (r.status == TrackedFrame::Status::Failed) {
+    trackingFailed = r.request;
+    trackingError = QString::fromStdString(r.error);
+  } else if (tracking.isRunning()) {
+    return;  // cancelled for another request, which runs now
+  } else {
+    note = QString("implicit: tracking frame %1 cancelled").arg(r.request.frame);
+    emit self->sceneChanged(false);
+    return;
+  }
+  updateScene();
+}
+
+void RigDocument::Impl::showScene(const Pose& pose, const TrackedFrame* implicit) {
   std::vector<MeshInstance> meshes;
   size_t corrected = 0;
   corrections.clear();
-  note.clear();
+  const bool trackingMode = tracks();
+  if (!trackingMode) note.clear();
   for (const QString& m : method.split('|')) {
     if (m == "implicit") {
-      if (deformer != nullptr && deformerRig == rig) {
+      if (implicit != nullptr) {
+        corrections = implicit->corrections;
+        corrected = meshes.size();
+        meshes.push_back({"implicit", implicit->positions});
+        continue;
+      }
+      if (!trackingMode && deformer != nullptr && deformerRig == rig) {
         MeshInstance mesh{"implicit", {}};
         try {
           deformer->deform(pose, mesh.positions);
@@ -51,11 +110,12 @@ void RigDocument::Impl::updateScene() {
         } catch (const std::exception& e) {
           note = QString("implicit failed: %1").arg(e.what());
         }
-      } else {
+      } else if (!trackingMode) {
         note = "implicit: the fields are not baked yet, showing its base skinning";
       }
       const std::string base = baseMethodName(params.correction.base);
-      meshes.push_back({base + " (no fields)", baseSkinned(pose, base)});
+      meshes.push_back(
+          {base + (trackingMode ? " (tracking)" : " (no fields)"), baseSkinned(pose, base)});
     } else {
       meshes.push_back({m.toUpper().toStdString(), baseSkinned(pose, m.toStdString())});
     }
@@ -97,6 +157,10 @@ RigDocument::RigDocument(QObject* parent) : QObject(parent), impl_(std::make_uni
   impl_->self = this;
   connect(&impl_->importJob, &ImportJob::finished, this,
           [this](const ImportResult& r) { impl_->importDone(r); });
+  connect(&impl_->tracking, &TrackingJob::finished, this,
+          [this](const TrackedFrame& r) { impl_->trackingDone(r); });
+  connect(&impl_->tracking, &TrackingJob::progressChanged, this,
+          [this](int, int) { emit trackingStateChanged(); });
   impl_->loadSettings();
   impl_->progressTimer.setInterval(100);
   impl_->trimSoon.setSingleShot(true);
@@ -260,6 +324,22 @@ const SceneInput& RigDocument::sceneInput() const {
 
 const std::vector<Correction>& RigDocument::corrections() const {
   return impl_->corrections;
+}
+
+bool RigDocument::isTracking() const {
+  return impl_->tracking.isRunning();
+}
+
+int RigDocument::trackingFrame() const {
+  return impl_->tracking.runningFrame();
+}
+
+int RigDocument::trackingPercent() const {
+  return impl_->tracking.percent();
+}
+
+void RigDocument::cancelTracking() {
+  impl_->tracking.cancel();
 }
 
 QString RigDocument::sceneNote() const {

@@ -48,7 +48,7 @@ void RigDocument::Impl::bakeDone() {
     fields = r.fields;
     geometry = std::move(r.geometry);
     haveGeometry = true;
-    deformer = r.deformer;
+    setDeformer(r.deformer);
     deformerRig = r.rig;
     bakeStatus = QString("baked in %1 s").arg(r.seconds, 0, 'f', 2);
     bakeProgress = 100;

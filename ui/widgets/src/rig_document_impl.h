@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <QFutureWatcher>
@@ -15,6 +16,7 @@
 #include "isoskin/rig/pose.h"
 #include "isoskin/skinning/deformer.h"
 #include "isoskin/ui/rig_document.h"
+#include "tracking_job.h"
 
 namespace isoskin::ui {
 
@@ -47,6 +49,13 @@ struct RigDocument::Impl {
   QString bakeStatus = "not baked";
   QString bakeMessage = "not baked";
   int bakeProgress = -1;
+  // correction.mode = tracking: the implicit mesh is tracked in the background (tracking_job.h);
+  // the newest frame done is shown until the asked one is, and a request that failed is not
+  // asked again until something changes.
+  TrackingJob tracking;
+  std::shared_ptr<const TrackedFrame> tracked;
+  std::optional<TrackingRequest> trackingFailed;
+  QString trackingError;
   // LBS, DQS and Delta Mush for `rig`, made once per model (Delta Mush smooths the rest mesh
   // when it is made), not once per frame.
   std::map<std::string, std::unique_ptr<Deformer>> baseDeformers;
@@ -69,7 +78,16 @@ struct RigDocument::Impl {
 
   std::vector<glm::vec3> baseSkinned(const Pose& pose, const std::string& name);
   Pose currentPose() const;
+  /// Replaces the implicit deformer (nullptr: none), dropping what was tracked with the old one.
+  void setDeformer(std::shared_ptr<ImplicitDeformer> d);
+  /// The implicit method is shown and its deformer tracks.
+  bool tracks() const;
+  /// Shows the current frame. Under tracking: once it is tracked; until then the newest frame
+  /// tracked (a frame behind while playing), or the base skinning, with the tracking asked for.
   void updateScene();
+  /// Shows `pose` with `implicit` as the implicit mesh (nullptr: deformed now, or the base).
+  void showScene(const Pose& pose, const TrackedFrame* implicit);
+  void trackingDone(const TrackedFrame& result);
   int frames() const;
   void startBake();
   void pollProgress();

@@ -47,7 +47,7 @@ void RigDocument::Impl::install(const ImportResult& r) {
   selectedBone = -1;
   highlighted = -1;
   fields.reset();
-  deformer.reset();
+  setDeformer(nullptr);
   geometry = RigFields{};
   haveGeometry = false;
   newModel = true;

@@ -89,6 +89,12 @@ enum class CorrectionMode {
   Tracking,   ///< from the previous frame's corrected skin carried to the new pose (2014)
 };
 
+/// What the tangential relaxation between the rounds of the march pulls a vertex toward.
+enum class RelaxationTarget {
+  MeanValue,  ///< the one-ring's centroid under its rest mean-value weights (2013; default)
+  Arap,       ///< the rest one-ring rotated as rigidly as possible onto the posed one (2014)
+};
+
 /// The per-frame correction (DESIGN.md "Correction (per frame)"; implicit_deformer.h).
 struct CorrectionParams {
   /// stateless: a frame depends on its pose alone; tracking: on the path of poses that led to
@@ -139,8 +145,10 @@ struct CorrectionParams {
   int maxIterations = 32;
   /// Bisection steps when f - iso changes sign along a step.
   int bisectionSteps = 6;
-  /// Tangential relaxation between rounds (mean-value weights, strength 1 - (|f - iso| - 1)^4).
+  /// Tangential relaxation between rounds (strength 1 - (|f - iso| - 1)^4), toward
+  /// relaxation_target.
   bool relaxation = true;
+  RelaxationTarget relaxationTarget = RelaxationTarget::MeanValue;
   /// Laplacian smoothing steps over the contact vertices at the end of the frame, and how many
   /// rings around them its weights diffuse.
   int smoothingIterations = 3;
@@ -150,8 +158,8 @@ struct CorrectionParams {
   /// vertex cannot spike or fold away from its neighbours.
   int displacementSmoothing = 2;
   /// Give each closed piece of skin back the volume the correction took below its rest volume
-  /// by undoing part of the inward corrections off contact (implicit/volume_guard.h). Stateless
-  /// mode only: a tracked frame starts from the last one, not from the base skinning.
+  /// by undoing part of the inward corrections off contact (implicit/volume_guard.h). Both
+  /// modes (tracking: measured against this pose's base skinning).
   bool volumeGuard = true;
   /// How far around the contacts the volume guard gives back, outward, what the contacts pressed
   /// flat, up to the base skin's volume: rounds of one-ring averaging that spread the bulge's

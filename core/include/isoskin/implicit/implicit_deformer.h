@@ -33,8 +33,10 @@
 //      else the own bone whose field wins;
 //    a contact vertex keeps contact_gap r to that surface, on its own side;
 //  - between rounds, tangential relaxation toward the mean-value centroid of the one-ring
-//    (weights at rest, mean_value_weights.h), strength mu = 1 - (|f - iso| - 1)^4, for vertices
-//    not on their iso value and not stopped for good; they march again in the next round;
+//    (weights at rest, mean_value_weights.h), or with relaxation_target = arap toward the rest
+//    one-ring rotated onto the posed one (arap_target.h), strength mu = 1 - (|f - iso| - 1)^4,
+//    for vertices not on their iso value and not stopped for good; they march again in the
+//    next round;
 //  - then smoothing_iterations of uniform Laplacian smoothing weighted 1 on contact vertices and
 //    halved each ring for smoothing_rings rings, and the vertices around them march back;
 //  - at the end, the displacement from the base times the confidence, smoothed over
@@ -115,6 +117,11 @@ class ImplicitDeformer : public Deformer {
   void deform(const Pose& pose, std::vector<glm::vec3>& out) override;
   /// Tracking: frame `frame` tracked along poseAt's frames 0, 1, .. frame (iso_tracker.h).
   void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) override;
+  /// The same with `progress`: under tracking it gets the percentage of the frames to track,
+  /// and a stop it asks for throws Cancelled between sub-steps (a later call resumes from the
+  /// states cached on the way).
+  void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
+                   Progress& progress);
   /// The stateless correction from skinning matrices (skinningMatrices(rig, pose)), any mode.
   void deformSkinning(const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
   /// The correction alone: poses the fields with `skinning` and corrects `start` (one posed
@@ -167,6 +174,7 @@ class ImplicitDeformer : public Deformer {
   SkinBinding binding_;                       // per welded vertex: own bones, iso, confidence
   VertexRows neighbours_;                     // welded one-rings (RestMesh::neighbours)
   OneRingWeights rings_;                      // welded one-rings, mean-value weights at rest
+  std::vector<glm::dvec3> rest_;              // per welded vertex, rest frame
   std::unique_ptr<VolumeGuard> volumeGuard_;  // rest volumes of the closed pieces
   std::unique_ptr<IntersectionGuard> intersectionGuard_;  // the welded triangles
   std::unique_ptr<FoldRelaxation> foldRelaxation_;        // the same, and the rest crossings

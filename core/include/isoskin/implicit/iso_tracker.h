@@ -26,6 +26,7 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/base/progress.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
@@ -49,15 +50,20 @@ class IsoTracker {
 
   /// The rest shape at the bind pose (bindPose): where every path starts.
   TrackingState bindState() const;
-  /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees.
-  void track(TrackingState& state, const Pose& pose);
+  /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees. Throws
+  /// Cancelled when `progress` asks for a stop before a sub-step (`state` is then the last
+  /// sub-step's, a valid state of another pose).
+  void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
 
   /// `pose` tracked from the bind state (no cache: a posing slider gets the same skin however
   /// it was dragged).
-  void deform(const Pose& pose, std::vector<glm::vec3>& out);
+  void deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress = noProgress());
   /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (frames
-  /// below 0: from the bind pose straight to it), resuming from the cache.
-  void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out);
+  /// below 0: from the bind pose straight to it), resuming from the cache. `progress` gets the
+  /// percentage of the frames to track; a stop it asks for throws Cancelled between sub-steps,
+  /// and the states cached on the way stay (a later call of the same sequence resumes there).
+  void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
+                   Progress& progress = noProgress());
   /// Number of cached states (for tests).
   size_t cachedStates() const { return cache_.size(); }
 

@@ -133,6 +133,15 @@ class RigDocument : public QObject {
   /// implicit and the fields exist).
   const SceneInput& sceneInput() const;
   const std::vector<Correction>& corrections() const;
+  /// Under correction.mode = tracking the implicit mesh is tracked in a worker thread: the
+  /// scene shows the newest frame tracked (or, before the first, the base skinning) until the
+  /// current one is, and sceneNote() says so. True while a frame is being tracked.
+  bool isTracking() const;
+  /// The frame being tracked to (-1 when none) and the percentage of its way.
+  int trackingFrame() const;
+  int trackingPercent() const;
+  /// Stops tracking (the scene keeps the newest frame tracked; the next change asks again).
+  void cancelTracking();
   /// Why the scene shows something else than asked ("implicit: the fields are not baked yet,
   /// ..."), or empty.
   QString sceneNote() const;
@@ -163,6 +172,9 @@ class RigDocument : public QObject {
   void vertexHighlighted(int vertex);
   /// The parameters shown should be these (after a change, or after a refused one).
   void paramsChanged(const ImplicitSkinningParams& params);
+  /// isTracking, trackingFrame or trackingPercent changed (about ten times a second while a
+  /// frame takes long, and at its end).
+  void trackingStateChanged();
   /// bakeStatus, bakeMessage, bakeProgress or isBaking changed.
   void bakeStateChanged();
   /// A bake ended (not when it is restarted at once); ok when its fields are in use.
