@@ -75,6 +75,9 @@ int runGui(int argc, char** argv) {
   const QCommandLineOption shot("screenshot", "Write the window to OUT.png once baked, then quit.",
                                 "OUT.png");
   const QCommandLineOption size("size", "Window size for --screenshot.", "WxH", "1280x800");
+  const QCommandLineOption paramsFile(
+      "params", "Implicit-skinning parameters (JSON, as isoskin-cli's), as if set in Parameters.",
+      "FILE");
   const QCommandLineOption importMemory("import-memory",
                                         "Memory a model import may take, MiB, for this session "
                                         "(default: as set in File > Import limits, "
@@ -85,8 +88,8 @@ int runGui(int argc, char** argv) {
       "CPU seconds a model import may take, for this session (wall clock: 1.5 times that; "
       "default: as set in File > Import limits, else 120).",
       "S");
-  for (const QCommandLineOption& o :
-       {anim, clip, frame, method, layers, bone, shot, size, importMemory, importSeconds})
+  for (const QCommandLineOption& o : {anim, clip, frame, method, layers, bone, shot, size,
+                                      paramsFile, importMemory, importSeconds})
     parser.addOption(o);
   parser.process(app);
 
@@ -105,7 +108,18 @@ int runGui(int argc, char** argv) {
     return 1;
   }
 
+  ImplicitSkinningParams params;
+  if (parser.isSet(paramsFile)) {
+    try {
+      params = loadParams(parser.value(paramsFile).toStdString());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "isoskin: %s\n", e.what());
+      return 1;
+    }
+  }
+
   MainWindow window;
+  if (parser.isSet(paramsFile)) window.setParams(params);
   // The options replace the kept limits (File > Import limits) for this session only.
   ImportLimits limits = window.document().importLimits();
   if (parser.isSet(importMemory)) limits.memoryBytes = static_cast<uint64_t>(memoryMiB * 1048576.0);
@@ -152,18 +166,28 @@ int runGui(int argc, char** argv) {
     if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
     const QString out = parser.value(shot);
     int rc = 1;
-    bool taking = false;
+    bool taking = false, taken = false;
     auto take = [&]() {
       if (taking) return;
       taking = true;
       QTimer::singleShot(300, &app, [&]() {
+        auto grab = [&]() {
+          if (taken) return;
+          taken = true;
+          window.frameModel();
+          QApplication::processEvents();
+          rc = window.grab().save(out) ? 0 : 1;
+          std::fprintf(rc == 0 ? stdout : stderr, "%s %s\n", rc == 0 ? "wrote" : "cannot write",
+                       out.toLocal8Bit().constData());
+          app.quit();
+        };
         window.setFrame(window.frame());  // the corrections of the shown frame
-        window.frameModel();
-        QApplication::processEvents();
-        rc = window.grab().save(out) ? 0 : 1;
-        std::fprintf(rc == 0 ? stdout : stderr, "%s %s\n", rc == 0 ? "wrote" : "cannot write",
-                     out.toLocal8Bit().constData());
-        app.quit();
+        RigDocument& doc = window.document();
+        if (!doc.isTracking()) return grab();
+        // Under tracking, once the shown frame is tracked.
+        QObject::connect(&doc, &RigDocument::trackingStateChanged, &app, [&doc, grab]() {
+          if (!doc.isTracking()) grab();
+        });
       });
     };
     // The bake of the model asked for: the arm's may end while the file is read.

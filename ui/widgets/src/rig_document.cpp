@@ -68,21 +68,21 @@ void RigDocument::Impl::updateScene() {
 }
 
 void RigDocument::Impl::trackingDone(const TrackedFrame& r) {
-  if (!tracking.isRunning()) emit self->trackingStateChanged();  // else the next one's progress
-  if (r.request.deformer != deformer || r.request.rig != rig) return;  // replaced meanwhile
-  if (r.status == TrackedFrame::Status::Done) {
-    tracked = std::make_shared<const TrackedFrame>(r);
-  } else if (r.status == TrackedFrame::Status::Failed) {
-    trackingFailed = r.request;
-    trackingError = QString::fromStdString(r.error);
-  } else if (tracking.isRunning()) {
-    return;  // cancelled for another request, which runs now
-  } else {
-    note = QString("implicit: tracking frame %1 cancelled").arg(r.request.frame);
-    emit self->sceneChanged(false);
-    return;
+  if (r.request.deformer == deformer && r.request.rig == rig) {  // else replaced meanwhile
+    if (r.status == TrackedFrame::Status::Done) {
+      tracked = std::make_shared<const TrackedFrame>(r);
+      updateScene();
+    } else if (r.status == TrackedFrame::Status::Failed) {
+      trackingFailed = r.request;
+      trackingError = QString::fromStdString(r.error);
+      updateScene();
+    } else if (!tracking.isRunning()) {  // cancelled, and not for another request
+      note = QString("implicit: tracking frame %1 cancelled").arg(r.request.frame);
+      emit self->sceneChanged(false);
+    }
   }
-  updateScene();
+  // Once the scene shows the result; while another frame runs, its progress says it.
+  if (!tracking.isRunning()) emit self->trackingStateChanged();
 }
 
 void RigDocument::Impl::showScene(const Pose& pose, const TrackedFrame* implicit) {
