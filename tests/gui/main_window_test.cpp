@@ -3,6 +3,10 @@
 // links the viewport and the chart, a re-bake can be cancelled without freezing the UI, bad
 // files give an error dialog, and a dropped file is loaded.
 
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -184,17 +188,31 @@ class MainWindowTest : public QObject {
     bentArm();
     // A vertex on the outer side of the elbow, facing the camera: click it in the viewport.
     const auto& pos = w->sceneInput().meshes.front().positions;
+    // The most corrected vertex with mesh all around it on the screen (not on a silhouette,
+    // where a click at its projection can land on the background).
+    std::vector<int> order(pos.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return w->corrections()[static_cast<size_t>(a)].magnitude >
+             w->corrections()[static_cast<size_t>(b)].magnitude;
+    });
+    const QImage image = w->viewportImage().convertToFormat(QImage::Format_RGB32);
+    const QRgb background = image.pixel(2, 2);
+    auto surrounded = [&](QPoint p) {
+      for (int dy = -4; dy <= 4; ++dy)
+        for (int dx = -4; dx <= 4; ++dx)
+          if (!image.rect().contains(p.x() + dx, p.y() + dy) ||
+              image.pixel(p.x() + dx, p.y() + dy) == background)
+            return false;
+      return true;
+    };
     int target = -1;
-    float best = 0.0f;
-    for (size_t v = 0; v < pos.size(); ++v)
-      if (w->corrections()[v].magnitude > best) {
-        best = w->corrections()[v].magnitude;
-        target = static_cast<int>(v);
-      }
+    QPoint at;
+    for (size_t i = 0; i < order.size() / 10 && target < 0; ++i) {
+      at = w->vertexPosition(order[i]);
+      if (at.x() >= 0 && surrounded(at)) target = order[i];
+    }
     QVERIFY(target >= 0);
-    w->viewportImage();
-    const QPoint at = w->vertexPosition(target);
-    QVERIFY(at.x() >= 0);
     QSignalSpy picked(w.get(), &MainWindow::vertexHighlighted);
     clickAt(w->viewportWidget(), at);
     QCOMPARE(picked.count(), 1);
