@@ -136,32 +136,52 @@ TEST(FieldComposition, TheBulgeStaysNearTheOtherSurface) {
   EXPECT_GT(near, 0.75 * withBulge.bulgeHeight);
 }
 
+// The angle (degrees) between the composed gradients on the two sides of the crease where two
+// fields, gradients (1, 0, 0) and `b`, are equal, on the iso-surface g = iso (g(m, m) grows
+// with m over the range searched).
+double creaseTurn(const glm::dvec3& b, double iso, const CompositionParams& p) {
+  double lo = 0.01, hi = 0.99;
+  for (int k = 0; k < 60; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (composeBlend(sample(m, {1, 0, 0}), sample(m, b), p).value < iso ? lo : hi) = m;
+  }
+  const double m = 0.5 * (lo + hi), e = 1e-6;
+  const glm::dvec3 one = composeBlend(sample(m + e, {1, 0, 0}), sample(m, b), p).gradient;
+  const glm::dvec3 two = composeBlend(sample(m, {1, 0, 0}), sample(m + e, b), p).gradient;
+  return glm::degrees(gradientAngle(one, two));
+}
+
 // A vertex tracks its own rest iso value, which is not always 1/2, so the contact crease must be
 // on every iso-surface the vertices track: where two bones' fields are equal, the composed
 // gradient jumps by more than the march's contact angle between the two sides, at the iso values
 // 0.3, 0.5 and 0.7. Where the gradients agree, the blend is smooth across: no crease, no contact.
-// (Without the bulge. With it, the crease of the low iso-surfaces is softer than the contact
-// angle: 49 degrees at iso 0.3 for gradients 130 degrees apart; core/implicit/README.md.)
+// (Without the bulge; with it, see the next test.)
 TEST(FieldComposition, TheUnionCreaseIsOnEveryIsoSurface) {
   const CorrectionParams correction;  // contact_degrees
-  auto turnAcross = [](const glm::dvec3& b, double iso, const CompositionParams& p) {
-    // The value m of both fields where the crease meets the iso-surface g = iso (g(m, m) grows
-    // with m over the range searched).
-    double lo = 0.01, hi = 0.99;
-    for (int k = 0; k < 60; ++k) {
-      const double m = 0.5 * (lo + hi);
-      (composeBlend(sample(m, {1, 0, 0}), sample(m, b), p).value < iso ? lo : hi) = m;
-    }
-    const double m = 0.5 * (lo + hi), e = 1e-6;
-    const glm::dvec3 one = composeBlend(sample(m + e, {1, 0, 0}), sample(m, b), p).gradient;
-    const glm::dvec3 two = composeBlend(sample(m, {1, 0, 0}), sample(m + e, b), p).gradient;
-    return glm::degrees(gradientAngle(one, two));
-  };
   const glm::dvec3 opposed(std::cos(glm::radians(130.0)), std::sin(glm::radians(130.0)), 0);
   const glm::dvec3 agreeing(std::cos(glm::radians(20.0)), std::sin(glm::radians(20.0)), 0);
   for (const double iso : {0.3, 0.5, 0.7}) {
-    EXPECT_GT(turnAcross(opposed, iso, noBulge()), correction.contactDegrees) << iso;
-    EXPECT_LT(turnAcross(agreeing, iso, noBulge()), 1.0) << iso;
+    EXPECT_GT(creaseTurn(opposed, iso, noBulge()), correction.contactDegrees) << iso;
+    EXPECT_LT(creaseTurn(agreeing, iso, noBulge()), 1.0) << iso;
+  }
+}
+
+// With the bulge (the default operator) the crease is softer than the union's, most on the low
+// iso-surfaces, but a vertex is corrected only while its rest iso value is within
+// confidence_iso_zero of 1/2 (skin_binding.h): over that range, for gradients 110 degrees apart
+// or more (a limb folding onto another), the crease still turns by more than the contact angle.
+// Measured: 55 to 73 degrees at 110, 76 to 96 at 130, 108 to 125 at 150 (at 90 degrees apart,
+// 40 to 54: there the penetration rule, at 45 degrees, declares the contact).
+TEST(FieldComposition, TheBulgedCreaseIsOnEveryIsoSurfaceThatIsCorrected) {
+  const CorrectionParams correction;
+  const CompositionParams withBulge;
+  for (const double degrees : {110.0, 130.0, 150.0}) {
+    const glm::dvec3 b(std::cos(glm::radians(degrees)), std::sin(glm::radians(degrees)), 0);
+    for (int i = 1; i < 20; ++i) {  // inside the range, whose ends have confidence 0
+      const double iso = 0.5 + correction.confidenceIsoZero * (i / 10.0 - 1.0);
+      EXPECT_GT(creaseTurn(b, iso, withBulge), correction.contactDegrees)
+          << "gradients " << degrees << " degrees apart, iso " << iso;
+    }
   }
 }
 
