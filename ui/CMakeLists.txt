@@ -10,6 +10,7 @@ add_library(isoskin_ui STATIC
   scene/src/scene_camera.cpp
   scene/src/scene_correction_layers.cpp
   scene/src/scene_field_layers.cpp
+  scene/src/scene_focus.cpp
   scene/src/scene_impl.h
   scene/src/scene_input.cpp
   scene/src/scene_rig_layers.cpp

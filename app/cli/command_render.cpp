@@ -2,10 +2,13 @@
 // reference image (the render regression tests run through it).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_inputs.h"
@@ -19,6 +22,7 @@
 #include "isoskin/ui/offscreen.h"
 #include "isoskin/ui/rig_scene.h"
 #include "isoskin/ui/scene.h"
+#include "isoskin/ui/scene_focus.h"
 #include "render_common.h"
 
 namespace isoskin::cli {
@@ -49,6 +53,23 @@ ui::LayerSet parseLayers(const std::string& text) {
   return set;
 }
 
+// "AZIMUTH[,ELEVATION]" in degrees; InputError naming --view otherwise.
+std::pair<double, double> parseView(const std::string& text) {
+  const std::vector<std::string> parts = splitCommas(text);
+  double v[2] = {0.0, 0.0};
+  bool ok = !parts.empty() && parts.size() <= 2;
+  for (size_t i = 0; ok && i < parts.size(); ++i) {
+    char* end = nullptr;
+    v[i] = std::strtod(parts[i].c_str(), &end);
+    ok = end != parts[i].c_str() && *end == '\0' && std::isfinite(v[i]);
+  }
+  if (!ok || std::abs(v[0]) > 360.0 || std::abs(v[1]) > 90.0)
+    throw InputError("--view", "'" + text +
+                                   "': expected AZIMUTH[,ELEVATION] in degrees, azimuth within "
+                                   "+-360 and elevation within +-90");
+  return {v[0], v[1]};
+}
+
 }  // namespace
 
 Command addRenderCommand(CLI::App& app) {
@@ -60,6 +81,8 @@ Command addRenderCommand(CLI::App& app) {
     std::string params;
     std::string fields;
     std::string bone;
+    std::string focus;
+    std::string view;
     double h = -1.0;
     int resolution = 0;
   };
@@ -90,6 +113,13 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--fields", o->fields,
                   "Baked fields (.vdb from isoskin-cli bake) instead of baking them here");
   cmd->add_option("--bone", o->bone, "Show only this bone's slab, samples and iso-surface");
+  cmd->add_option("--focus", o->focus,
+                  "Show only the skin around this joint (the skin of its bone, its parent's and "
+                  "its children's within a bone's length of it), framed close; the mesh, "
+                  "skeleton, correction and stops layers");
+  cmd->add_option("--view", o->view,
+                  "AZIMUTH[,ELEVATION] in degrees: the camera turned about the model's up axis "
+                  "(90: from the right of the default view) and raised (positive: from above)");
   cmd->add_option("--h", o->h,
                   "Culling parameter h (overrides the parameters' sampling.h): a bone keeps "
                   "vertices with h < t < 1 - h")
@@ -160,6 +190,18 @@ Command addRenderCommand(CLI::App& app) {
         if (input.bones[b].name == o->bone) input.selectedBone = static_cast<int>(b);
       if (input.selectedBone < 0)
         throw InputError("--bone", "the model has no bone '" + o->bone + "'");
+    }
+    if (!o->focus.empty()) {
+      const int joint = posed.rig.findJoint(o->focus);
+      if (joint < 0) throw InputError("--focus", "the model has no joint '" + o->focus + "'");
+      const glm::vec3 at = input.skeleton.positions.at(static_cast<size_t>(joint));
+      const std::vector<bool> keep = ui::skinAroundJoint(posed.rig, input.meshes.front().positions,
+                                                         joint, at, input.skeleton.positions);
+      input = ui::cropScene(input, keep, "--focus " + o->focus);
+    }
+    if (!o->view.empty()) {
+      const auto [azimuth, elevation] = parseView(o->view);
+      ui::turnView(input, azimuth, elevation);
     }
     ui::Scene scene;
     scene.setInput(std::move(input));

@@ -61,6 +61,10 @@ isoskin_render_test(arm_figure3_lbs_dqs plot ARGS default ${bend} --values lbs-d
 isoskin_render_test(cesium_man_walk_lbs render MODEL cesium_man/cesium_man.gltf
                     ARGS ${ISOSKIN_MODELS_DIR}/cesium_man/cesium_man.gltf --clip 0 --frame 15
                     --method lbs --layers mesh,skeleton ${small})
+# A close view: the skin around the elbow (the upper arm's and the forearm's within a bone's
+# length of it), seen from 60 degrees to the right and 20 above.
+isoskin_render_test(arm_bend120_elbow_focus render ARGS default ${bend} --method dqs
+                    --focus elbow --view 60,20 --layers mesh,skeleton ${small})
 
 # Under the implicit deformer (the fields are baked at resolution 32 to stay cheap). A change of
 # the deformer's results changes these images: regenerate them as above and look at them.
@@ -115,6 +119,12 @@ isoskin_render_harness(unknown_layer 1 ARGS ${shown} render default
 isoskin_render_harness(correction_needs_implicit 1 ARGS ${shown} render
                        default --layers correction -o ${render_out}/correction_needs_implicit.png
                        STDERR "method implicit")
+isoskin_render_harness(focus_unknown_joint 1 ARGS ${shown} render default --focus knee
+                       -o ${render_out}/focus_unknown_joint.png STDERR "--focus: the model has no joint 'knee'")
+isoskin_render_harness(view_malformed 1 ARGS ${shown} render default --view 30,north
+                       -o ${render_out}/view_malformed.png STDERR "--view: '30,north': expected")
+isoskin_render_harness(view_too_steep 1 ARGS ${shown} render default --view 0,100
+                       -o ${render_out}/view_too_steep.png STDERR "elevation within")
 isoskin_render_harness(reference_differs 1 ARGS ${shown} render default
                        ${bend} ${small} -o ${render_out}/differs.png
                        --reference ${render_baselines}/arm_rest_lbs.png
