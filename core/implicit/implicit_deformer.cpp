@@ -452,6 +452,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   contacts_.resize(n);
   for (size_t w = 0; w < n; ++w)
     contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);
+  // The records are the correction of the base skinning, in either mode: what a tracked frame
+  // makes of DQS, not of its start (an internal of the path).
+  if (tracking) base_ = tracking->skinned;
   out.resize(rig_.vertexCount());
   corrections_.resize(rig_.vertexCount());
   for (size_t v = 0; v < out.size(); ++v) {

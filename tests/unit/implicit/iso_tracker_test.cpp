@@ -92,6 +92,25 @@ TEST(IsoTracker, AChangedSequenceMissesTheCache) {
   EXPECT_TRUE(sameBytes(held, heldFresh));
 }
 
+TEST(IsoTracker, TheRecordsAreOfTheCorrectionOfTheBaseSkinning) {
+  // What diagnose, the GUI's chart and the correction layer show: the tracked frame against
+  // DQS of the same pose, not against the start the path carried there.
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> out, dqs;
+  d.deformFrame(60, foldAt, out);
+  skinDqs(arm().rig, skinningMatrices(arm().rig, foldAt(60)), dqs);
+  ASSERT_EQ(d.lastBase().size(), dqs.size());
+  ASSERT_EQ(d.lastCorrections().size(), out.size());
+  double largest = 0.0;
+  for (size_t v = 0; v < out.size(); ++v) {
+    ASSERT_LT(glm::distance(d.lastBase()[v], dqs[v]), 1e-5f) << v;
+    const Correction& r = d.lastCorrections()[v];
+    ASSERT_LT(glm::distance(r.displacement, out[v] - dqs[v]), 1e-5f) << v;
+    largest = std::max(largest, static_cast<double>(r.magnitude));
+  }
+  EXPECT_GT(largest, 0.05);  // the fold at 150 degrees is corrected
+}
+
 // Asks for a stop at its `stopAt`-th poll; records the percentages it is given.
 class StopAfter : public Progress {
  public:

@@ -126,7 +126,8 @@ class ImplicitDeformer : public Deformer {
   void deformSkinning(const std::vector<glm::mat4>& skinning, std::vector<glm::vec3>& out);
   /// The correction alone: poses the fields with `skinning` and corrects `start` (one posed
   /// position per file vertex, in place of the base skinning; seam duplicates take their
-  /// welded vertex's first file vertex). lastBase() becomes `start`. With `tracking`, the
+  /// welded vertex's first file vertex). lastBase() becomes `start` (`tracking->skinned` with
+  /// `tracking`, and the records are of the correction from it). With `tracking`, the
   /// correction is a tracking step (core/implicit/README.md): a vertex on the side of its last
   /// frame's contact bone goes back to its own side, the side rule applies, and the confidence,
   /// the volume and the spike limit refer to `tracking->skinned`, not to `start`.
@@ -136,8 +137,8 @@ class ImplicitDeformer : public Deformer {
   /// Per file vertex, for the last deformed frame: what the correction did (displacement from
   /// the base skinning, march steps, stop reason, final |f - iso|). Empty before the first.
   const std::vector<Correction>& lastCorrections() const { return corrections_; }
-  /// Per file vertex, the last frame's base-skinned positions (DQS or LBS, model frame); in
-  /// tracking mode the tracked start of the last correction.
+  /// Per file vertex, the last frame's base-skinned positions (DQS or LBS, model frame), in
+  /// either mode (tracking: this pose's, not the tracked start).
   const std::vector<glm::vec3>& lastBase() const { return base_; }
   /// Per file vertex: its rest iso value (the global field at its rest position).
   std::vector<double> restIso() const;
