@@ -435,6 +435,22 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (c.intersectionGuard)
     intersectionGuard_->apply(tracking ? pinned : base, unbulged.empty() ? nullptr : &unbulged,
                               held, c.intersectionHalvings, stretchLimit, positions_, guarded);
+  if (c.volumeGuard && c.intersectionGuard) {
+    // What the guard took back was first the bulge, and with it the volume: the bulge goes out
+    // again from the contacts with the vertices the guard moved held too, so it grows where skin
+    // does not cross, and the guard takes back only what this second bulge makes cross. (The
+    // fold under tracking: volume 0.899 at 165 degrees, 0.993 with it.)
+    std::vector<bool> still(n);
+    for (size_t w = 0; w < n; ++w)
+      still[w] = held[w] || guarded[w];
+    const std::vector<glm::dvec3> guardedPositions = positions_;
+    volumeGuard_->bulge(skinnedOrBase, still, c.volumeBulgeRings, positions_);
+    std::vector<bool> again(n);
+    intersectionGuard_->apply(guardedPositions, nullptr, held, c.intersectionHalvings, stretchLimit,
+                              positions_, again);
+    for (size_t w = 0; w < n; ++w)
+      guarded[w] = guarded[w] || again[w];
+  }
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded);

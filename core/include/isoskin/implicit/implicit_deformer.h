@@ -47,7 +47,9 @@
 //    the tracked start);
 //  - last, where the correction made skin cross skin that the base skinning kept apart, it is
 //    taken back on those vertices, halved and then undone (intersection_guard.h): a bulge
-//    first, then the correction. Nothing crosses that the base does not cross; in tracking mode
+//    first, then the correction; what it took back of the bulge goes out again from the
+//    contacts with the vertices it moved held, and what that makes cross is taken back.
+//    Nothing crosses that the base does not cross; in tracking mode
 //    (whose start is the last frame, not a skinning) the vertices held at an own bone's crease
 //    are not taken back (their start went through the crease);
 //  - then where a piece of skin still crosses itself within fold_span rings (the base skinning's
