@@ -43,6 +43,8 @@ add_library(isoskin_core
   fields/poisson_subset.cpp
   fields/rest_fit.cpp
   implicit/contact_smoothing.cpp
+  implicit/contact_surface.cpp
+  implicit/side_repair.cpp
   implicit/arap_target.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp

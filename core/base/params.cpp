@@ -114,6 +114,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "volume_bulge_rings", p.correction.volumeBulgeRings, Range<int>{0, 20});
   v("correction", "intersection_guard", p.correction.intersectionGuard);
   v("correction", "intersection_halvings", p.correction.intersectionHalvings, Range<int>{0, 30});
+  v("correction", "side_repair_rounds", p.correction.sideRepairRounds, Range<int>{0, 64});
   v("correction", "fold_relaxation", p.correction.foldRelaxation);
   v("correction", "fold_span", p.correction.foldSpan, Range<int>{1, 50});
   v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});

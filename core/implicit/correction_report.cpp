@@ -110,6 +110,7 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
     s.partlyTrusted += c.confidence < 1.0f ? 1 : 0;
     s.guarded += c.guarded ? 1 : 0;
     s.unfolded += c.unfolded ? 1 : 0;
+    s.repaired += c.repaired ? 1 : 0;
   }
   const double n = double(corrections.size());
   s.meanMagnitude /= n;
@@ -146,8 +147,9 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
   out += line;
   std::snprintf(line, sizeof line,
                 "confidence: mean %.3f, below 1 at %zu vertices; taken back where skin crossed "
-                "skin: %zu vertices; smoothed out of a fold: %zu vertices\n",
-                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded);
+                "skin: %zu vertices; smoothed out of a fold: %zu vertices; put back to their "
+                "side of a crease: %zu vertices\n",
+                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded, s.repaired);
   out += line;
   if (top == 0) return out;
   std::vector<size_t> order(frame.corrections.size());
@@ -201,18 +203,18 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   AtomicFile file(path);
   std::ostream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
-         "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded\n";
+         "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded,repaired\n";
   char row[512];
   for (size_t v = 0; v < frame.corrections.size(); ++v) {
     const Correction& c = frame.corrections[v];
     const glm::vec3 b = frame.base[v], f = b + c.displacement;
     std::snprintf(row, sizeof row,
                   "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%."
-                  "9g,%.9g,%d,%d\n",
+                  "9g,%.9g,%d,%d,%d\n",
                   v, rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z,
                   f.x, f.y, f.z, c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude,
                   c.magnitude / diagonal, int(c.iterations), stopReasonName(c.stop), c.residual,
-                  c.confidence, int(c.guarded), int(c.unfolded));
+                  c.confidence, int(c.guarded), int(c.unfolded), int(c.repaired));
     out << row;
   }
   file.commit();
@@ -236,7 +238,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                   {"mean_confidence", s.meanConfidence},
                   {"partly_trusted", s.partlyTrusted},
                   {"guarded", s.guarded},
-                  {"unfolded", s.unfolded}};
+                  {"unfolded", s.unfolded},
+                  {"repaired", s.repaired}};
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r < kStopReasonCount; ++r)
     stops[stopReasonName(StopReason(r))] = s.stops[size_t(r)];
@@ -259,7 +262,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                     {"residual", c.residual},
                     {"confidence", c.confidence},
                     {"guarded", c.guarded},
-                    {"unfolded", c.unfolded}});
+                    {"unfolded", c.unfolded},
+                    {"repaired", c.repaired}});
   }
   j["vertices"] = std::move(rows);
   return j;

@@ -117,6 +117,11 @@ FieldSample GlobalField::Evaluator::boneField(size_t bone, const glm::dvec3& p) 
   return s;
 }
 
+double GlobalField::Evaluator::boneValue(size_t bone, const glm::dvec3& p) {
+  const PosedBone& pb = field_.posed_[bone];
+  return samplers_[bone].sampleValueIndex(glm::dvec3(pb.toIndex * glm::dvec4(p, 1.0)));
+}
+
 GlobalSample GlobalField::Evaluator::evaluate(const glm::dvec3& p) {
   return evaluate(p, all_);
 }

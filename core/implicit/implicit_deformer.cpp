@@ -11,8 +11,10 @@
 #include "for_each_welded.h"
 #include "isoskin/base/error.h"
 #include "isoskin/implicit/arap_target.h"
+#include "isoskin/implicit/contact_surface.h"
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
+#include "isoskin/implicit/side_repair.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -105,6 +107,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
     const double maxStep = c.stepClamp * radius;
     const double flat = c.flatGradient / radius;
     const double gap = c.contactGap * radius;
+    const ContactProjection projection = contactProjection(c, radius);
     const std::vector<uint16_t>& ownBones = binding_.bones[w];
     glm::dvec3 p = positions_[w];
     field_->candidates(p, (c.stepsPerRound + 1) * maxStep, local.candidates);
@@ -160,22 +163,8 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
           (!side && glm::dot(own.gradient, oth.gradient) >=
                         cosOppose * glm::length(own.gradient) * glm::length(oth.gradient)))
         return false;
-      glm::dvec3 y = x;
-      for (int k = 0; k < c.stepsPerRound; ++k) {
-        const double dv = oth.value - own.value - target;
-        const glm::dvec3 dg = oth.gradient - own.gradient;
-        const double dg2 = glm::dot(dg, dg);
-        if (std::abs(dv) < c.epsilon || !(dg2 > flat * flat)) break;
-        glm::dvec3 d = (-dv / dg2) * dg;
-        const double len = glm::length(d);
-        if (len > maxStep) d *= maxStep / len;
-        y += d;
-        own = local.eval.boneField(static_cast<size_t>(home), y);
-        oth = local.eval.boneField(other, y);
-      }
-      const glm::dvec3 dg = oth.gradient - own.gradient;
-      if (glm::length(dg) > 0.0) y -= gap * glm::normalize(dg);  // towards the own side
-      x = y;
+      x = ontoContactSurface(local.eval, static_cast<size_t>(home), other, x, own, oth, target,
+                             projection);
       atX = eval(x);
       s.contactBone = static_cast<int16_t>(otherBone);
       return true;
@@ -451,6 +440,10 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     for (size_t w = 0; w < n; ++w)
       guarded[w] = guarded[w] || again[w];
   }
+  std::vector<bool> repaired(n);
+  if (c.intersectionGuard)
+    repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
+                positions_, guarded, repaired);
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded);
@@ -487,6 +480,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.contactBone = contacts_[w];
     r.guarded = guarded[w];
     r.unfolded = unfolded[w];
+    r.repaired = repaired[w];
   }
 }
 

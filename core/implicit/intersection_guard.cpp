@@ -8,7 +8,33 @@
 namespace isoskin {
 
 IntersectionGuard::IntersectionGuard(const RestMesh& mesh)
-    : triangles_(mesh.triangles), edges_(mesh), bvh_(mesh.positions, mesh.triangles) {}
+    : triangles_(mesh.triangles),
+      edges_(mesh),
+      bvh_(mesh.positions, mesh.triangles),
+      restPairs_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)) {}
+
+std::vector<bool> IntersectionGuard::crossingVertices(const std::vector<glm::dvec3>& positions,
+                                                      const std::vector<bool>* of) {
+  std::vector<glm::vec3> now(positions.size());
+  for (size_t w = 0; w < now.size(); ++w)
+    now[w] = glm::vec3(positions[w]);
+  bvh_.refit(triangleBoxes(now, triangles_));
+  std::vector<bool> tested(triangles_.size(), true);
+  if (of)
+    for (size_t t = 0; t < triangles_.size(); ++t) {
+      const glm::uvec3& tri = triangles_[t];
+      tested[t] = (*of)[tri.x] || (*of)[tri.y] || (*of)[tri.z];
+    }
+  std::vector<bool> out(positions.size());
+  for (const TrianglePair& p :
+       intersectingTrianglePairs(bvh_, now, triangles_, triangles_, tested)) {
+    if (std::binary_search(restPairs_.begin(), restPairs_.end(), p)) continue;
+    for (const uint32_t t : {p.first, p.second})
+      for (int k = 0; k < 3; ++k)
+        out[triangles_[t][k]] = true;
+  }
+  return out;
+}
 
 int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
                              const std::vector<glm::dvec3>* lastStep, const std::vector<bool>& held,

@@ -21,6 +21,26 @@ RestMesh twoSheets() {
   return m;
 }
 
+TEST(IntersectionGuard, FindsTheCornersOfPairsThatCrossNowButNotAtRest) {
+  IntersectionGuard guard(twoSheets());
+  std::vector<glm::dvec3> p = baseSkin();
+  EXPECT_EQ(guard.crossingVertices(p), std::vector<bool>(6, false));
+  p[3].z = -0.5;  // B's corner through A
+  EXPECT_EQ(guard.crossingVertices(p), std::vector<bool>(6, true));
+  // Only the pairs with a triangle of a marked vertex: B's vertex 4 finds the pair, and with
+  // it every corner; nothing marked finds nothing.
+  std::vector<bool> of(6, false);
+  EXPECT_EQ(guard.crossingVertices(p, &of), std::vector<bool>(6, false));
+  of[4] = true;
+  EXPECT_EQ(guard.crossingVertices(p, &of), std::vector<bool>(6, true));
+
+  // Sheets that already cross at rest are the model's, not a crossing.
+  RestMesh crossed = twoSheets();
+  crossed.positions[3].z = -0.5f;
+  IntersectionGuard atRest(crossed);
+  EXPECT_EQ(atRest.crossingVertices(p), std::vector<bool>(6, false));
+}
+
 TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {
   IntersectionGuard guard(twoSheets());
   const std::vector<glm::dvec3> base = baseSkin();

@@ -189,13 +189,14 @@ TEST(IsoTracker, ReturnsToRestAfterTheFold) {
   }
 }
 
-// What tracking reaches on the fold today (core/implicit/README.md has the whole table; the
-// issue's targets at 150 and 165 degrees are not met yet, so they are not asserted).
+// What tracking reaches on the fold today: no pair up to 140 degrees, where stateless has
+// them from 135 on (core/implicit/README.md has the whole table; the targets from 145
+// degrees on are not met yet, so they are not asserted).
 TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
   ImplicitDeformer stateless(arm().rig, arm().fields, ImplicitSkinningParams{});
   ImplicitDeformer tracked(arm().rig, arm().fields, tracking());
   std::vector<glm::vec3> s, t;
-  for (const int frame : {36, 48, 54}) {  // 90, 120 and 135 degrees
+  for (const int frame : {36, 48, 54, 56}) {  // 90, 120, 135 and 140 degrees
     stateless.deformFrame(frame, foldAt, s);
     tracked.deformFrame(frame, foldAt, t);
     const QualityMetrics ms = measureQuality(arm().rest, s, {});
@@ -204,13 +205,10 @@ TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
         "fold %5.1f deg: stateless %4zu pairs, volume %.4f; tracking %4zu pairs, "
         "volume %.4f\n",
         2.5 * frame, ms.selfIntersections, *ms.volumeRatio, mt.selfIntersections, *mt.volumeRatio);
-    if (frame <= 48) {
-      EXPECT_EQ(mt.selfIntersections, 0u) << frame;
-      EXPECT_NEAR(*mt.volumeRatio, 1.0, 0.02) << frame;
-    } else {
-      EXPECT_GT(ms.selfIntersections, 0u);
-      EXPECT_LE(2 * mt.selfIntersections, ms.selfIntersections);
-      EXPECT_NEAR(*mt.volumeRatio, 1.0, 0.04);
+    EXPECT_EQ(mt.selfIntersections, 0u) << frame;
+    EXPECT_NEAR(*mt.volumeRatio, 1.0, 0.02) << frame;
+    if (frame >= 54) {
+      EXPECT_GT(ms.selfIntersections, 0u) << frame;
     }
   }
 }

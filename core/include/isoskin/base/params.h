@@ -171,6 +171,11 @@ struct CorrectionParams {
   /// (implicit/intersection_guard.h). Both modes.
   bool intersectionGuard = true;
   int intersectionHalvings = 3;
+  /// Rounds of the side repair after the guards (implicit/side_repair.h; 0: off): a corner of
+  /// a crossing pair that lies past the surface where its home bone's field equals another own
+  /// bone's, which its home bone led at rest, goes back onto its side, and the intersection
+  /// guard takes back what that makes cross. Both modes.
+  int sideRepairRounds = 4;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
   /// after the intersection guard. A fold: two triangles within fold_span edges of each other
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward

@@ -58,6 +58,9 @@ struct Correction {
   /// The fold relaxation (fold_relaxation.h) smoothed the skin here out of a fold where it
   /// crossed itself.
   bool unfolded = false;
+  /// The side repair (side_repair.h) put it back to its own side of a crease, where it lay
+  /// inside the other limb and its skin crossed skin.
+  bool repaired = false;
 };
 
 }  // namespace isoskin

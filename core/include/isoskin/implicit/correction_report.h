@@ -39,6 +39,7 @@ struct CorrectionSummary {
   size_t partlyTrusted = 0;                      ///< vertices with confidence below 1
   size_t guarded = 0;                            ///< vertices with Correction::guarded
   size_t unfolded = 0;                           ///< vertices with Correction::unfolded
+  size_t repaired = 0;                           ///< vertices with Correction::repaired
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.

@@ -86,6 +86,8 @@ class GlobalField {
     double value(const glm::dvec3& p);
     /// Bone `bone`'s own field at posed `p` (value and posed gradient).
     FieldSample boneField(size_t bone, const glm::dvec3& p);
+    /// boneField(bone, p).value (the same bits), without the gradient's lookups.
+    double boneValue(size_t bone, const glm::dvec3& p);
 
    private:
     const GlobalField& field_;

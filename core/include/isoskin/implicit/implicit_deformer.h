@@ -6,8 +6,9 @@
 // with those and with every other bone's field, with tangential relaxation between the rounds
 // of the march, a smoothing of the contact regions, and at the end the displacement from the
 // base scaled by the vertex's confidence and smoothed (displacement_smoothing.h), the volume
-// kept (volume_guard.h), skin kept from crossing skin (intersection_guard.h) and folds of the
-// skin through itself smoothed apart (fold_relaxation.h).
+// kept (volume_guard.h), skin kept from crossing skin (intersection_guard.h), skin that crosses
+// skin from past a crease put back on its side (side_repair.h) and folds of the skin through
+// itself smoothed apart (fold_relaxation.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
@@ -52,6 +53,11 @@
 //    Nothing crosses that the base does not cross; in tracking mode
 //    (whose start is the last frame, not a skinning) the vertices held at an own bone's crease
 //    are not taken back (their start went through the crease);
+//  - then the side repair (side_repair.h), in up to side_repair_rounds rounds: a corner of a
+//    pair that crosses, lying past the surface where its home bone's field equals that of an
+//    own bone it led at rest, goes onto that surface on its own side (the Newton steps of the
+//    interpenetration rule, at any gradient angle), and the guard takes back what that makes
+//    cross;
 //  - then where a piece of skin still crosses itself within fold_span rings (the base skinning's
 //    own folds, which the fields cannot undo: the vertices sit deep in their own fields, where
 //    the gradient is flat), the fold is smoothed toward the rest shape's one-rings, kept only

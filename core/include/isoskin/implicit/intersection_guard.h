@@ -43,12 +43,19 @@ class IntersectionGuard {
             const std::vector<bool>& held, int halvings, double stretchLimit,
             std::vector<glm::dvec3>& positions, std::vector<bool>& guarded);
 
+  /// Per welded vertex of `positions` (posed, model frame): whether it is a corner of a pair
+  /// of triangles that share no welded vertex and intersect at `positions` but not at rest;
+  /// with `of` (one entry per vertex), only the pairs with a triangle of a vertex it marks.
+  std::vector<bool> crossingVertices(const std::vector<glm::dvec3>& positions,
+                                     const std::vector<bool>* of = nullptr);
+
   const RestEdges& edges() const { return edges_; }
 
  private:
   std::vector<glm::uvec3> triangles_;  // welded ids
   RestEdges edges_;
-  TriangleBvh bvh_;  // rest splits; boxes of the frame being guarded
+  TriangleBvh bvh_;                      // rest splits; boxes of the frame being guarded
+  std::vector<TrianglePair> restPairs_;  // the pairs that intersect at rest, sorted
 };
 
 }  // namespace isoskin
