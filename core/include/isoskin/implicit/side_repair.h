@@ -26,9 +26,10 @@ namespace isoskin {
 /// (ontoContactSurface; of several such bones, the one that exceeds the home field most). Then
 /// the guard takes back what the round made cross or spike (IntersectionGuard::apply against
 /// the positions before the round, `held` and `stretchLimit` as there), so the repair never
-/// adds a crossing. Stops after a round that moves nothing. One entry per welded vertex in
-/// every array; posed, model frame; `eval` evaluates the posed field. Sets guarded[w] for the
-/// vertices the guard moved and repaired[w] for those that end where the repair put them;
+/// adds a crossing. Stops after a round that moves nothing or whose moves the guard took back
+/// entirely (the next would repeat it). One entry per welded vertex in every array; posed,
+/// model frame; `eval` evaluates the posed field (serial: the candidates are few). Sets guarded[w]
+/// for the vertices the guard moved and repaired[w] for those that end where the repair put them;
 /// returns the rounds made.
 int repairSides(const SkinBinding& binding, const CorrectionParams& params, double stretchLimit,
                 GlobalField::Evaluator& eval, IntersectionGuard& guard,
