@@ -55,6 +55,7 @@ add_library(isoskin_core
   implicit/intersection_guard.cpp
   implicit/iso_tracker.cpp
   implicit/mean_value_weights.cpp
+  implicit/new_crossings.cpp
   implicit/rest_edges.cpp
   implicit/skin_binding.cpp
   implicit/volume_guard.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "isoskin/skinning/skinning.h"
 #include "solve_monotone.h"
@@ -9,13 +10,15 @@
 namespace isoskin {
 
 FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
+    : FoldRelaxation(rig, mesh, NewCrossings(mesh)) {}
+
+FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh, NewCrossings crossings)
     : rig_(rig),
       representative_(mesh.representative),
       edges_(mesh),
       triangles_(mesh.triangles),
       neighbours_(mesh.neighbours),
-      restCrossing_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)),
-      bvh_(mesh.positions, mesh.triangles) {
+      crossings_(std::move(crossings)) {
   restDetail_.resize(mesh.positions.size());
   for (size_t w = 0; w < restDetail_.size(); ++w) {
     const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
@@ -25,21 +28,6 @@ FoldRelaxation::FoldRelaxation(const Rig& rig, const RestMesh& mesh)
       mean += glm::dvec3(mesh.positions[neighbours_.ids[k]]);
     restDetail_[w] = glm::vec3(mean / static_cast<double>(e - b) - glm::dvec3(mesh.positions[w]));
   }
-}
-
-std::vector<TrianglePair> FoldRelaxation::crossings(const std::vector<glm::vec3>& now,
-                                                    const std::vector<bool>& tested) {
-  bvh_.refit(triangleBoxes(now, triangles_));
-  std::vector<TrianglePair> pairs = intersectingTrianglePairs(
-      bvh_, now, triangles_, triangles_,
-      tested.empty() ? std::vector<bool>(triangles_.size(), true) : tested);
-  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
-                             [&](const TrianglePair& p) {
-                               return std::binary_search(restCrossing_.begin(), restCrossing_.end(),
-                                                         p);
-                             }),
-              pairs.end());
-  return pairs;
 }
 
 bool FoldRelaxation::near(const TrianglePair& pair, int span) {
@@ -83,7 +71,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
   for (size_t w = 0; w < n; ++w)
     now[w] = glm::vec3(positions[w]);
   // Every crossing counts for the rule that the smoothing adds none; only folds are smoothed.
-  std::vector<TrianglePair> pairs = crossings(now, {});
+  std::vector<TrianglePair> pairs = crossings_.find(now, {});
   auto isFold = [&](const TrianglePair& p) { return near(p, span); };
   const size_t found = static_cast<size_t>(std::count_if(pairs.begin(), pairs.end(), isFold));
   const std::vector<TrianglePair> initial = pairs;
@@ -145,7 +133,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
     for (;;) {
       for (size_t w = 0; w < n; ++w)
         now[w] = glm::vec3(positions[w]);
-      std::vector<TrianglePair> after = crossings(now, tested);
+      std::vector<TrianglePair> after = crossings_.find(now, tested);
       bool restored = false;
       for (const TrianglePair& p : after) {
         if (std::binary_search(pairs.begin(), pairs.end(), p)) continue;
@@ -233,7 +221,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
       const glm::uvec3& tri = triangles_[t];
       tested[t] = reverted[tri.x] || reverted[tri.y] || reverted[tri.z];
     }
-    for (const TrianglePair& p : crossings(now, tested))
+    for (const TrianglePair& p : crossings_.find(now, tested))
       if (!std::binary_search(initial.begin(), initial.end(), p))
         touch(p, [&](size_t c) { undo[c] = true; });
   }
@@ -278,7 +266,8 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
                                            : move[w] * (glm::length(relaxed[w] - input[w]) / len);
   }
   std::vector<glm::vec3> now(relaxed.begin(), relaxed.end());
-  const std::vector<TrianglePair> kept = crossings(now, tested);  // a subset of the initial ones
+  const std::vector<TrianglePair> kept =
+      crossings_.find(now, tested);  // a subset of the initial ones
   // A vertex of a pair that the volume step makes cross (and the relaxed skin did not) stays
   // relaxed, and its piece finds its step again without it, until nothing new crosses.
   std::vector<bool> pending(pieceTriangles.size(), true);
@@ -312,7 +301,7 @@ void FoldRelaxation::keepVolume(const std::vector<glm::dvec3>& input,
       positions[w] = relaxed[w];
       pending[static_cast<size_t>(cluster[w])] = any = true;
     };
-    for (const TrianglePair& p : crossings(now, tested)) {
+    for (const TrianglePair& p : crossings_.find(now, tested)) {
       if (std::binary_search(kept.begin(), kept.end(), p)) continue;
       for (const uint32_t t : {p.first, p.second})
         for (int k = 0; k < 3; ++k)

@@ -61,8 +61,10 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   rest_.assign(mesh->positions.begin(), mesh->positions.end());
   rings_ = meanValueWeights(*mesh, rest_, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
-  intersectionGuard_ = std::make_unique<IntersectionGuard>(*mesh);
-  foldRelaxation_ = std::make_unique<FoldRelaxation>(rig_, *mesh);
+  // One search of the pairs that cross at rest, for both.
+  const NewCrossings crossings(*mesh);
+  intersectionGuard_ = std::make_unique<IntersectionGuard>(*mesh, crossings);
+  foldRelaxation_ = std::make_unique<FoldRelaxation>(rig_, *mesh, crossings);
   if (params_.correction.mode == CorrectionMode::Tracking)
     tracker_ = std::make_unique<IsoTracker>(rig_, *this);
 }

@@ -2,37 +2,39 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "isoskin/quality/triangle_bvh.h"
 
 namespace isoskin {
 
 IntersectionGuard::IntersectionGuard(const RestMesh& mesh)
+    : IntersectionGuard(mesh, NewCrossings(mesh)) {}
+
+IntersectionGuard::IntersectionGuard(const RestMesh& mesh, NewCrossings crossings)
     : triangles_(mesh.triangles),
       edges_(mesh),
       bvh_(mesh.positions, mesh.triangles),
-      restPairs_(intersectingTrianglePairs(mesh.positions, mesh.triangles, mesh.triangles)) {}
+      crossings_(std::move(crossings)) {}
 
 std::vector<bool> IntersectionGuard::crossingVertices(const std::vector<glm::dvec3>& positions,
                                                       const std::vector<bool>* of) {
   std::vector<glm::vec3> now(positions.size());
   for (size_t w = 0; w < now.size(); ++w)
     now[w] = glm::vec3(positions[w]);
-  bvh_.refit(triangleBoxes(now, triangles_));
-  std::vector<bool> tested(triangles_.size(), true);
-  if (of)
+  std::vector<bool> tested;
+  if (of) {
+    tested.resize(triangles_.size());
     for (size_t t = 0; t < triangles_.size(); ++t) {
       const glm::uvec3& tri = triangles_[t];
       tested[t] = (*of)[tri.x] || (*of)[tri.y] || (*of)[tri.z];
     }
+  }
   std::vector<bool> out(positions.size());
-  for (const TrianglePair& p :
-       intersectingTrianglePairs(bvh_, now, triangles_, triangles_, tested)) {
-    if (std::binary_search(restPairs_.begin(), restPairs_.end(), p)) continue;
+  for (const TrianglePair& p : crossings_.find(now, tested))
     for (const uint32_t t : {p.first, p.second})
       for (int k = 0; k < 3; ++k)
         out[triangles_[t][k]] = true;
-  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/implicit/new_crossings.h"
 #include "isoskin/implicit/rest_edges.h"
 #include "isoskin/quality/triangle_bvh.h"
 #include "isoskin/rig/rest_mesh.h"
@@ -21,10 +22,12 @@ namespace isoskin {
 
 class FoldRelaxation {
  public:
-  /// Keeps the welded triangles of `mesh`, the one-rings, the rest one-ring details, a box tree
-  /// at rest and the pairs that already cross at rest (those are the model's, never a fold).
-  /// `rig` is kept by reference and must outlive the relaxation.
+  /// Keeps the welded triangles of `mesh`, the one-rings, the rest one-ring details and a
+  /// finder of the pairs that cross where they did not at rest (pairs crossing at rest are the
+  /// model's, never a fold; `crossings` when given, built for the same mesh, else one of its
+  /// own). `rig` is kept by reference and must outlive the relaxation.
   FoldRelaxation(const Rig& rig, const RestMesh& mesh);
+  FoldRelaxation(const Rig& rig, const RestMesh& mesh, NewCrossings crossings);
 
   /// One entry per welded vertex in `positions` and `relaxed` (posed, model frame); one
   /// skinning matrix per joint (pose.h). A fold is a pair of triangles that share no welded
@@ -49,11 +52,6 @@ class FoldRelaxation {
                std::vector<bool>& relaxed);
 
  private:
-  /// The pairs that cross at `now` and not at rest, among those with a `tested` triangle (every
-  /// triangle when `tested` is empty), sorted, with the tree refitted to `now`.
-  std::vector<TrianglePair> crossings(const std::vector<glm::vec3>& now,
-                                      const std::vector<bool>& tested);
-
   /// The smoothing takes volume (the one-ring means pull a crease in): each kept piece of it
   /// (cluster[w] >= 0, one id per connected piece of moved vertices; -1 not moved) gives it
   /// back. Its vertices move by s m, m along the normal of the smoothed skin (area-weighted,
@@ -71,13 +69,12 @@ class FoldRelaxation {
   const Rig& rig_;
   std::vector<uint32_t> representative_;  // per welded vertex, its first file vertex
   RestEdges edges_;
-  std::vector<glm::vec3> restDetail_;       // per welded vertex: one-ring mean - itself, at rest
-  std::vector<glm::uvec3> triangles_;       // welded ids
-  VertexRows neighbours_;                   // welded one-rings
-  std::vector<TrianglePair> restCrossing_;  // sorted
+  std::vector<glm::vec3> restDetail_;  // per welded vertex: one-ring mean - itself, at rest
+  std::vector<glm::uvec3> triangles_;  // welded ids
+  VertexRows neighbours_;              // welded one-rings
   std::vector<uint32_t> stamp_, front_, grown_;  // scratch of near()
   uint32_t stampNow_ = 0;
-  TriangleBvh bvh_;
+  NewCrossings crossings_;
 };
 
 }  // namespace isoskin

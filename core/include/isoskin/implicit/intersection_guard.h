@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "isoskin/implicit/new_crossings.h"
 #include "isoskin/implicit/rest_edges.h"
 #include "isoskin/quality/triangle_bvh.h"
 #include "isoskin/rig/rest_mesh.h"
@@ -20,8 +21,10 @@ namespace isoskin {
 class IntersectionGuard {
  public:
   /// Keeps the welded triangles of `mesh` (RestMesh::triangles) and a box tree over them at
-  /// rest, refitted to each frame.
+  /// rest, refitted to each frame; `crossings` (built for the same mesh) when given, else one of
+  /// its own, finds what crosses now and not at rest.
   explicit IntersectionGuard(const RestMesh& mesh);
+  IntersectionGuard(const RestMesh& mesh, NewCrossings crossings);
 
   /// One entry per welded vertex in `base`, `held`, `positions`, `guarded` and `*lastStep`;
   /// posed, model frame. In rounds, while some pair of triangles that share no welded vertex
@@ -54,8 +57,8 @@ class IntersectionGuard {
  private:
   std::vector<glm::uvec3> triangles_;  // welded ids
   RestEdges edges_;
-  TriangleBvh bvh_;                      // rest splits; boxes of the frame being guarded
-  std::vector<TrianglePair> restPairs_;  // the pairs that intersect at rest, sorted
+  TriangleBvh bvh_;  // rest splits; boxes of the frame being guarded
+  NewCrossings crossings_;
 };
 
 }  // namespace isoskin

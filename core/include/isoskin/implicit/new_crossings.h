@@ -1,0 +1,36 @@
+#pragma once
+// The triangle pairs of a posed skin that cross now and did not at rest (pairs that cross at
+// rest are the model's: a garment over a body, a mouth modelled shut). The intersection guard's
+// side repair and the fold relaxation look for the same pairs.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "isoskin/quality/triangle_bvh.h"
+#include "isoskin/rig/rest_mesh.h"
+
+namespace isoskin {
+
+class NewCrossings {
+ public:
+  /// Keeps the welded triangles of `mesh`, a box tree with their rest splits and the pairs that
+  /// cross at rest. Copies share nothing, so one can be built and handed to several users.
+  explicit NewCrossings(const RestMesh& mesh);
+
+  /// The pairs (sorted) of welded triangles that share no welded vertex and intersect at `now`
+  /// (one position per welded vertex, posed, model frame; trianglesIntersect on float
+  /// positions, as the quality metrics test) but not at rest; with `tested` (one entry per
+  /// triangle, or empty for all), only pairs with a triangle it marks. Refits the tree.
+  std::vector<TrianglePair> find(const std::vector<glm::vec3>& now,
+                                 const std::vector<bool>& tested);
+
+  const std::vector<glm::uvec3>& triangles() const { return triangles_; }
+
+ private:
+  std::vector<glm::uvec3> triangles_;    // welded ids
+  std::vector<TrianglePair> restPairs_;  // sorted
+  TriangleBvh bvh_;
+};
+
+}  // namespace isoskin
