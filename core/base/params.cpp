@@ -124,6 +124,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
   v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
   v("tracking", "side_lead", p.tracking.sideLead, Range<double>{0.0, 1.0});
+  v("tracking", "rigid_contacts", p.tracking.rigidContacts);
 }
 
 std::string keyName(const char* section, const char* key) {

@@ -46,9 +46,13 @@ IsoTracker::IsoTracker(const Rig& rig, ImplicitDeformer& deformer)
   const SkinBinding& binding = deformer_.binding();
   const BakedFields& fields = deformer_.fields();
   ownJoints_.resize(binding.size());
-  for (size_t w = 0; w < binding.size(); ++w)
+  homeJoint_.assign(binding.size(), -1);
+  for (size_t w = 0; w < binding.size(); ++w) {
     for (const uint16_t b : binding.bones[w])
       ownJoints_[w].push_back(fields.bones[b].info().joint);
+    if (binding.home[w] >= 0)
+      homeJoint_[w] = fields.bones[static_cast<size_t>(binding.home[w])].info().joint;
+  }
 }
 
 TrackingState IsoTracker::bindState() const {
@@ -93,15 +97,27 @@ void IsoTracker::step(TrackingState& state, const Pose& pose) {
       tracked[w] = static_cast<float>(t * t * (3.0 - 2.0 * t));
     }
 
+  // Skin in contact moves with its home bone: per joint, the change of its skinning matrix.
+  std::vector<glm::mat4> moved;
+  if (params.tracking.rigidContacts) {
+    moved.resize(after.size());
+    for (size_t j = 0; j < after.size(); ++j)
+      moved[j] = after[j] * glm::inverse(before[j]);
+  }
   std::vector<glm::vec3> start(rig_.vertexCount());
   for (size_t v = 0; v < start.size(); ++v) {
     const glm::vec3& base = skinned[v];
-    const float s = tracked[rig_.welding.toWelded[v]];
+    const size_t w = rig_.welding.toWelded[v];
+    const float s = tracked[w];
     if (s == 0.0f) {
       start[v] = base;  // exactly the stateless start: the bind pose gives the rest shape
       continue;
     }
-    const glm::vec3 carried = to[v].apply(from[v].applyInverse(state.positions[v]));
+    const int home = homeJoint_[w];
+    const glm::vec3 carried =
+        !moved.empty() && state.contacts[w] >= 0 && home >= 0
+            ? glm::vec3(moved[static_cast<size_t>(home)] * glm::vec4(state.positions[v], 1.0f))
+            : to[v].apply(from[v].applyInverse(state.positions[v]));
     start[v] = s == 1.0f ? carried : glm::mix(base, carried, s);
   }
   const TrackingStep tracking{state.contacts, skinned};

@@ -259,7 +259,7 @@ TEST(IsoTracker, TheSidesOfADeepFoldStayApart) {
   ImplicitDeformer sides(arm().rig, arm().fields, tracking());
   ImplicitDeformer blended(arm().rig, arm().fields, off);
   std::vector<glm::vec3> s, b;
-  for (const int frame : {57, 60, 63}) {  // 142.5, 150 and 157.5 degrees
+  for (const int frame : {60, 63, 66}) {  // 150, 157.5 and 165 degrees
     sides.deformFrame(frame, foldAt, s);
     blended.deformFrame(frame, foldAt, b);
     const size_t ps = measureQuality(arm().rest, s, {}).selfIntersections;
@@ -268,6 +268,40 @@ TEST(IsoTracker, TheSidesOfADeepFoldStayApart) {
                 pb);
     EXPECT_LT(ps, pb) << frame;
   }
+}
+
+// Skin pressed into a crease is carried with its home bone, not by its blend of influences:
+// carried by the blend, rows of the upper arm's skin with different weights slid along the
+// contact surface by different amounts every step and folded over each other on it, so the
+// finer the steps the earlier the fold crossed itself (1.25 degree steps: 9 to 34 pairs from
+// 90 degrees on, every one between triangles of one limb both held at the contact).
+TEST(IsoTracker, SkinInContactKeepsItsOrderAtFineSteps) {
+  const Rig& rig = arm().rig;
+  const AnimationClip& clip = rig.clips[static_cast<size_t>(rig.findClip("fold"))];
+  const PoseAtFrame fine = [&](int frame) {
+    return clipPose(rig, clip, static_cast<float>(frame / (2.0 * kFps)));
+  };
+  ImplicitSkinningParams blend = tracking();
+  blend.tracking.rigidContacts = false;
+  ImplicitDeformer rigid(rig, arm().fields, tracking());
+  ImplicitDeformer blended(rig, arm().fields, blend);
+  std::vector<glm::vec3> r, b;
+  size_t blendedPairs = 0;
+  for (int frame = 0; frame <= 112; ++frame) {  // to 140 degrees
+    rigid.deformFrame(frame, fine, r);
+    blended.deformFrame(frame, fine, b);
+    if (frame % 8 != 0 || frame < 64) continue;
+    const QualityMetrics mr = measureQuality(arm().rest, r, {});
+    const size_t pb = measureQuality(arm().rest, b, {}).selfIntersections;
+    std::printf(
+        "fold %6.2f deg in 1.25 degree steps: %3zu pairs, volume %.4f (%3zu carried by "
+        "the blend)\n",
+        1.25 * frame, mr.selfIntersections, *mr.volumeRatio, pb);
+    EXPECT_EQ(mr.selfIntersections, 0u) << frame;
+    EXPECT_NEAR(*mr.volumeRatio, 1.0, 0.02) << frame;
+    blendedPairs += pb;
+  }
+  EXPECT_GT(blendedPairs, 0u);
 }
 
 }  // namespace

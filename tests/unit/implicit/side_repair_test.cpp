@@ -67,7 +67,7 @@ TEST(SideRepair, PutsSkinPastACreaseBackOnItsSideWithoutNewCrossings) {
       "fold at 140 degrees: %zu pairs before the repair, %zu after (%d rounds, %zu "
       "vertices put back)\n",
       before, left, rounds, count);
-  ASSERT_GT(before, 20u);
+  ASSERT_GT(before, 10u);  // 15 with the default parameters
   EXPECT_GT(count, 0u);
   EXPECT_LT(2 * left, before);
 

@@ -211,6 +211,13 @@ struct TrackingParams {
   /// angle, their blend wraps both in one envelope, and both skins would converge onto it and
   /// cross. 1 turns it off.
   double sideLead = 0.1;
+  /// Carry of skin in contact: a vertex that stopped at a contact the pose before is carried by
+  /// its home bone's transform alone, not by its blend of influences, so the skin pressed into
+  /// a crease keeps its shape and the contact surface sweeping into it compresses it in order.
+  /// (Carried by the blend, rows of one limb's skin with different weights slide along the
+  /// contact surface by different amounts every step and fold over each other there.) false
+  /// carries every vertex by its blend.
+  bool rigidContacts = true;
 };
 
 struct ImplicitSkinningParams {

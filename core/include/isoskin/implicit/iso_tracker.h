@@ -7,7 +7,8 @@
 // State (TrackingState): the pose it was corrected at, every vertex's corrected position and
 // every welded vertex's contact bone. One step to a new pose: each vertex's previous position
 // is carried by the change of its blended DQS transform (pulled back to the rest frame by the
-// previous pose's, pushed out by the new one's), blended toward the stateless start where its
+// previous pose's, pushed out by the new one's; a vertex that was in contact, by its home bone's
+// transform alone: tracking.rigid_contacts), blended toward the stateless start where its
 // own bones are near their bind angles (tracking.rest_blend_degrees: the way back to the rest
 // shape), and corrected by ImplicitDeformer::correct with the previous contacts. A pose change
 // where a node turns more than tracking.max_step_degrees goes in equal interpolated steps.
@@ -78,6 +79,7 @@ class IsoTracker {
   const Rig& rig_;
   ImplicitDeformer& deformer_;
   std::vector<std::vector<int>> ownJoints_;  // per welded vertex: the joints of its own bones
+  std::vector<int> homeJoint_;               // per welded vertex: its home bone's joint, or -1
   std::map<int, Cached> cache_;
   int lastFrame_ = -1;  // the cached frame kept besides the checkpoints
 };
