@@ -273,8 +273,9 @@ TEST(IsoTracker, TheSidesOfADeepFoldStayApart) {
 // Skin pressed into a crease is carried with its home bone, not by its blend of influences:
 // carried by the blend, rows of the upper arm's skin with different weights slid along the
 // contact surface by different amounts every step and folded over each other on it, so the
-// finer the steps the earlier the fold crossed itself (1.25 degree steps: 9 to 34 pairs from
-// 90 degrees on, every one between triangles of one limb both held at the contact).
+// finer the steps the earlier the fold crossed itself (1.25 degree steps: 1 to 34 pairs in 27
+// of the 41 frames from 90 to 140 degrees, at 92.5 and 108.75 degrees every one between
+// triangles of one limb with all six corners held at the contact).
 TEST(IsoTracker, SkinInContactKeepsItsOrderAtFineSteps) {
   const Rig& rig = arm().rig;
   const AnimationClip& clip = rig.clips[static_cast<size_t>(rig.findClip("fold"))];

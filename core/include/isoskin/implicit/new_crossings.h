@@ -25,8 +25,6 @@ class NewCrossings {
   std::vector<TrianglePair> find(const std::vector<glm::vec3>& now,
                                  const std::vector<bool>& tested);
 
-  const std::vector<glm::uvec3>& triangles() const { return triangles_; }
-
  private:
   std::vector<glm::uvec3> triangles_;    // welded ids
   std::vector<TrianglePair> restPairs_;  // sorted
