@@ -251,11 +251,14 @@ void TriangleBvh::build(const std::vector<glm::vec3>& centroids) {
 }
 
 void TriangleBvh::overlapping(const Box3& box, std::vector<uint32_t>& out) const {
-  if (nodes_.empty()) return;
+  if (!nodes_.empty()) overlapping(0, box, out);
+}
+
+void TriangleBvh::overlapping(uint32_t root, const Box3& box, std::vector<uint32_t>& out) const {
   // The tree is balanced (median splits), so a depth-first stack of 64 never overflows.
   uint32_t stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = root;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
     if (!node.box.overlaps(box)) continue;
@@ -284,31 +287,132 @@ std::vector<TrianglePair> intersectingTrianglePairs(const TriangleBvh& bvh,
   if (tested.size() != triangles.size() || topology.size() != triangles.size() ||
       bvh.triangleCount() != triangles.size())
     throw std::invalid_argument("intersectingTrianglePairs: one row per triangle");
+  using Node = TriangleBvh::Node;
+  const std::vector<Node>& nodes = bvh.nodes_;
+  const std::vector<uint32_t>& order = bvh.order_;
+  if (nodes.empty()) return {};
+  // Per node: its slots in order_ (a subtree's triangles are contiguous there) and how many of
+  // its triangles are tested. Children come after their parent.
+  std::vector<uint32_t> begin(nodes.size()), end(nodes.size()), live(nodes.size(), 0);
+  for (size_t i = nodes.size(); i-- > 0;) {
+    const Node& node = nodes[i];
+    if (node.count > 0) {
+      begin[i] = node.first;
+      end[i] = node.first + node.count;
+      for (uint32_t k = begin[i]; k < end[i]; ++k)
+        live[i] += tested[order[k]] ? 1u : 0u;
+    } else {
+      begin[i] = begin[node.first];
+      end[i] = end[node.first + 1];
+      live[i] = live[node.first] + live[node.first + 1];
+    }
+  }
+  // Whether triangles ti and tj intersect and share no vertex of `topology`.
+  auto cross = [&](uint32_t ti, uint32_t tj) {
+    if (!bvh.boxes_[ti].overlaps(bvh.boxes_[tj])) return false;
+    const glm::uvec3& ta = topology[ti];
+    const glm::uvec3& tb = topology[tj];
+    for (int k = 0; k < 3; ++k)
+      if (ta[k] == tb.x || ta[k] == tb.y || ta[k] == tb.z) return false;
+    const glm::uvec3& ga = triangles[ti];
+    const glm::uvec3& gb = triangles[tj];
+    return trianglesIntersect(positions[ga.x], positions[ga.y], positions[ga.z], positions[gb.x],
+                              positions[gb.y], positions[gb.z]);
+  };
+  // The tree against itself: a pair of nodes (a node with itself, for the pairs within it) is
+  // worth a look when their boxes overlap and one of them holds a tested triangle. Each pair of
+  // triangles lies under exactly one pair of leaves, so each is met once.
+  using NodePair = std::pair<uint32_t, uint32_t>;
+  auto worth = [&](uint32_t a, uint32_t b) {
+    return (live[a] > 0 || live[b] > 0) && nodes[a].box.overlaps(nodes[b].box);
+  };
+  auto extent = [&](uint32_t a) {
+    const glm::vec3 d = nodes[a].box.hi - nodes[a].box.lo;
+    return d.x + d.y + d.z;
+  };
+  // Where few of a pair's triangles are tested, walking pairs of nodes visits many that hold
+  // one tested triangle among untested ones: each tested triangle queries the other node's
+  // subtree instead (a tested pair is reported from its lower index).
+  auto sparse = [&](const NodePair& p) {
+    const bool self = p.first == p.second;
+    const uint32_t n = end[p.first] - begin[p.first] + (self ? 0 : end[p.second] - begin[p.second]);
+    return 4 * (live[p.first] + (self ? 0 : live[p.second])) < n;
+  };
+  auto query = [&](uint32_t from, uint32_t into, bool self, std::vector<uint32_t>& candidates,
+                   std::vector<TrianglePair>& local) {
+    for (uint32_t k = begin[from]; k < end[from]; ++k) {
+      const uint32_t ti = order[k];
+      if (!tested[ti]) continue;
+      candidates.clear();
+      bvh.overlapping(into, bvh.boxes_[ti], candidates);
+      for (const uint32_t tj : candidates) {
+        if (tj == ti || (tested[tj] && (self ? tj < ti : from > into))) continue;
+        if (cross(ti, tj)) local.emplace_back(std::min(ti, tj), std::max(ti, tj));
+      }
+    }
+  };
+  // The pairs one step down, or false for a pair of leaves.
+  auto split = [&](const NodePair& p, std::vector<NodePair>& out) {
+    const Node& a = nodes[p.first];
+    const Node& b = nodes[p.second];
+    if (p.first == p.second) {
+      if (a.count > 0) return false;
+      const uint32_t l = a.first, r = a.first + 1;
+      if (live[l] > 0) out.emplace_back(l, l);
+      if (live[r] > 0) out.emplace_back(r, r);
+      if (worth(l, r)) out.emplace_back(l, r);
+      return true;
+    }
+    if (a.count > 0 && b.count > 0) return false;
+    const bool downA = b.count > 0 || (a.count == 0 && extent(p.first) >= extent(p.second));
+    const uint32_t c = downA ? a.first : b.first, other = downA ? p.second : p.first;
+    if (worth(c, other)) out.emplace_back(c, other);
+    if (worth(c + 1, other)) out.emplace_back(c + 1, other);
+    return true;
+  };
+  auto leaves = [&](const NodePair& p, std::vector<TrianglePair>& local) {
+    const Node& a = nodes[p.first];
+    const Node& b = nodes[p.second];
+    for (uint32_t i = a.first; i < a.first + a.count; ++i)
+      for (uint32_t j = p.first == p.second ? i + 1 : b.first; j < b.first + b.count; ++j) {
+        const uint32_t ti = order[i], tj = order[j];
+        if ((tested[ti] || tested[tj]) && cross(ti, tj))
+          local.emplace_back(std::min(ti, tj), std::max(ti, tj));
+      }
+  };
+  // Breadth first into enough tasks for the threads, then each task depth first.
+  std::vector<NodePair> tasks, next;
+  if (live[0] > 0) tasks.emplace_back(0u, 0u);
+  for (bool grew = true; grew && tasks.size() < 1024;) {
+    grew = false;
+    next.clear();
+    for (const NodePair& p : tasks)
+      if (!sparse(p) && split(p, next))
+        grew = true;
+      else
+        next.push_back(p);
+    tasks.swap(next);
+  }
   tbb::enumerable_thread_specific<std::vector<TrianglePair>> found;
+  tbb::enumerable_thread_specific<std::vector<NodePair>> stacks;
   tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, triangles.size(), 256),
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, tasks.size(), 16),
                     [&](const tbb::blocked_range<size_t>& range) {
                       std::vector<TrianglePair>& local = found.local();
+                      std::vector<NodePair>& stack = stacks.local();
                       std::vector<uint32_t>& candidates = scratch.local();
-                      for (size_t i = range.begin(); i != range.end(); ++i) {
-                        if (!tested[i]) continue;
-                        const uint32_t ti = static_cast<uint32_t>(i);
-                        candidates.clear();
-                        bvh.overlapping(bvh.triangleBox(ti), candidates);
-                        const glm::uvec3& ta = topology[i];
-                        const glm::uvec3& ga = triangles[i];
-                        for (uint32_t tj : candidates) {
-                          // A pair of tested triangles is found from its first one.
-                          if (tj == ti || (tested[tj] && tj < ti)) continue;
-                          const glm::uvec3& tb = topology[tj];
-                          bool shared = false;
-                          for (int p = 0; p < 3 && !shared; ++p)
-                            shared = ta[p] == tb.x || ta[p] == tb.y || ta[p] == tb.z;
-                          if (shared) continue;
-                          const glm::uvec3& gb = triangles[tj];
-                          if (trianglesIntersect(positions[ga.x], positions[ga.y], positions[ga.z],
-                                                 positions[gb.x], positions[gb.y], positions[gb.z]))
-                            local.emplace_back(std::min(ti, tj), std::max(ti, tj));
+                      for (size_t t = range.begin(); t != range.end(); ++t) {
+                        stack.assign(1, tasks[t]);
+                        while (!stack.empty()) {
+                          const NodePair p = stack.back();
+                          stack.pop_back();
+                          if (sparse(p)) {
+                            query(p.first, p.second, p.first == p.second, candidates, local);
+                            if (p.first != p.second)
+                              query(p.second, p.first, false, candidates, local);
+                          } else if (!split(p, stack)) {
+                            leaves(p, local);
+                          }
                         }
                       }
                     });

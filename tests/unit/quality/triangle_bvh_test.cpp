@@ -197,6 +197,37 @@ TEST(TriangleBvh, IntersectingPairsMatchBruteForceAndAreDeterministic) {
   std::printf("random soup: %zu intersecting pairs of %zu triangles\n", got.size(), tris.size());
 }
 
+TEST(TriangleBvh, PairsOfTestedTrianglesMatchBruteForce) {
+  // The tree is walked against itself, and where few triangles are tested each tested one
+  // queries the tree: every mix of the two must find each pair with a tested triangle once.
+  std::vector<V> pos;
+  std::vector<glm::uvec3> tris;
+  randomSoup(600, 5, pos, tris);
+  const TriangleBvh bvh(pos, tris);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (const float share : {1.0f, 0.6f, 0.3f, 0.1f, 0.02f, 0.0f})
+    for (const bool clustered : {false, true}) {
+      // Clustered: the triangles in a slab of x (a region of skin), else scattered at random.
+      std::vector<bool> tested(tris.size());
+      for (size_t t = 0; t < tris.size(); ++t)
+        tested[t] = clustered ? pos[tris[t].x].x < share : u(rng) < share;
+      std::vector<TrianglePair> expected;
+      for (uint32_t i = 0; i < tris.size(); ++i)
+        for (uint32_t j = i + 1; j < tris.size(); ++j) {
+          const glm::uvec3 &a = tris[i], &b = tris[j];
+          if ((tested[i] || tested[j]) &&
+              trianglesIntersect(pos[a.x], pos[a.y], pos[a.z], pos[b.x], pos[b.y], pos[b.z]))
+            expected.emplace_back(i, j);
+        }
+      EXPECT_EQ(intersectingTrianglePairs(bvh, pos, tris, tris, tested), expected)
+          << "share " << share << (clustered ? " clustered" : " scattered");
+      if (share >= 0.3f) {
+        EXPECT_GT(expected.size(), 10u);
+      }
+    }
+}
+
 TEST(TriangleBvh, PairsSharingAVertexOfTheTopologyAreExcluded) {
   // Two triangles that cross through each other and share vertex 0.
   const std::vector<V> pos = {{0, 0, 0},  {2, 0, 0},       {0, 2, 0},

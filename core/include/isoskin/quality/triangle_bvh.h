@@ -30,6 +30,9 @@ struct Box3 {
   }
 };
 
+/// A pair of triangle indices, first < second.
+using TrianglePair = std::pair<uint32_t, uint32_t>;
+
 /// A binary AABB tree over the triangles of a mesh, built by median splits of the triangles'
 /// centroids along the widest axis (leaves hold at most 4 triangles). The tree copies the
 /// triangles' boxes; it does not keep references to the inputs.
@@ -57,6 +60,14 @@ class TriangleBvh {
   void overlapping(const Box3& box, std::vector<uint32_t>& out) const;
 
  private:
+  // Walks the tree against itself.
+  friend std::vector<TrianglePair> intersectingTrianglePairs(const TriangleBvh&,
+                                                             const std::vector<glm::vec3>&,
+                                                             const std::vector<glm::uvec3>&,
+                                                             const std::vector<glm::uvec3>&,
+                                                             const std::vector<bool>&);
+  // overlapping(), under node `node` only.
+  void overlapping(uint32_t node, const Box3& box, std::vector<uint32_t>& out) const;
   struct Node {
     Box3 box;
     uint32_t first = 0;  // leaf: first slot in order_; inner: index of the left child
@@ -81,9 +92,6 @@ std::vector<Box3> triangleBoxes(const std::vector<glm::vec3>& positions,
 /// A zero-area triangle acts as its edges (segments); two zero-area triangles never intersect.
 bool trianglesIntersect(const glm::vec3& a0, const glm::vec3& a1, const glm::vec3& a2,
                         const glm::vec3& b0, const glm::vec3& b1, const glm::vec3& b2);
-
-/// A pair of triangle indices, first < second.
-using TrianglePair = std::pair<uint32_t, uint32_t>;
 
 /// Every pair of triangles of the mesh that intersect (trianglesIntersect) and share no vertex
 /// of `topology`. `triangles` index `positions` (the geometry tested); `topology` holds the
