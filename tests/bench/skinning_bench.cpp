@@ -1,9 +1,10 @@
-// LBS, DQS, Delta Mush and implicit-skinning time per frame on the shared models (mannequiny is the
-// goal's model), on mannequiny subdivided once (subdivideRig: about 4x its welded vertices, to read
-// how the cost grows with the mesh) and on the default arm. The implicit deformer's fields are
-// baked once, outside the timing, the first time its benchmark runs. After the runs a table
-// gives each model's ms/frame with the ratio to LBS, and the subdivided model's vertex and time
-// ratios to the original (linear: time ratio <= 1.125 x vertex ratio, 4.5x for 4x). Run:
+// LBS, DQS, Delta Mush and implicit-skinning time per frame, and the time to find a frame's
+// crossing triangle pairs, on the shared models (mannequiny is the goal's model), on mannequiny
+// subdivided once (subdivideRig: about 4x its welded vertices, to read how the cost grows with the
+// mesh) and on the default arm. The implicit deformer's fields are baked once, outside the timing,
+// the first time its benchmark runs. After the runs a table gives each model's ms/frame with the
+// ratio to LBS, and the subdivided model's vertex and time ratios to the original (linear: time
+// ratio <= 1.125 x vertex ratio, 4.5x for 4x). Run:
 // build/release/tests/bench/isoskin_bench [--benchmark_filter=mannequiny]
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 
 #include "isoskin/fields/fit_and_bake.h"
 #include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/default_rig.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig_import.h"
@@ -105,6 +107,30 @@ void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
       vertices ? static_cast<double>(iterations) / static_cast<double>(vertices) : 0.0;
 }
 
+// The crossing pairs of a DQS-skinned frame, as the quality metrics count them (a tree built over
+// the posed triangles, every pair found): the test the fold relaxation makes of every corrected
+// frame. The skinning is outside the timing.
+void runCrossings(benchmark::State& state, const Rig& rig) {
+  static std::map<const Rig*, std::unique_ptr<QualityRest>> rests;
+  std::unique_ptr<QualityRest>& rest = rests[&rig];
+  if (!rest) rest = std::make_unique<QualityRest>(makeQualityRest(rig));
+  const AnimationClip* clip = rig.clips.empty() ? nullptr : &rig.clips.front();
+  std::vector<glm::vec3> posed;
+  float t = 0.0f;
+  size_t pairs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    skinDqs(rig, skinningMatrices(rig, clip ? clipPose(rig, *clip, t) : restPose(rig)), posed);
+    t = clip && t + 1.0f / 30.0f < clip->duration ? t + 1.0f / 30.0f : 0.0f;
+    state.ResumeTiming();
+    pairs += newIntersectingPairs(*rest, posed).size();
+  }
+  state.counters["triangles"] = static_cast<double>(rig.triangles.size());
+  state.counters["pairs/frame"] =
+      state.iterations() ? static_cast<double>(pairs) / static_cast<double>(state.iterations())
+                         : 0.0;
+}
+
 void registerImplicit(const std::string& name, const Rig* rig) {
   benchmark::RegisterBenchmark(
       ("implicit/" + name).c_str(),
@@ -142,6 +168,10 @@ void registerRig(const std::string& name, const Rig* rig) {
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
   registerImplicit(name, rig);
+  benchmark::RegisterBenchmark(("crossings/" + name).c_str(),
+                               [rig](benchmark::State& s) { runCrossings(s, *rig); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
 }
 
 /// The model, and with `subdivided` also its subdivideRig version as NAME_x4.
