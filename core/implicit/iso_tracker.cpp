@@ -6,7 +6,9 @@
 
 #include "isoskin/base/error.h"
 #include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/implicit/new_crossings.h"
 #include "isoskin/rig/pose_interpolation.h"
+#include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
 namespace isoskin {
@@ -42,7 +44,10 @@ double angleBetween(const glm::quat& a, const glm::quat& b) {
 }  // namespace
 
 IsoTracker::IsoTracker(const Rig& rig, ImplicitDeformer& deformer)
-    : rig_(rig), deformer_(deformer) {
+    : rig_(rig),
+      deformer_(deformer),
+      mesh_(restMeshOf(rig)),
+      crossings_(std::make_unique<NewCrossings>(*mesh_)) {
   const SkinBinding& binding = deformer_.binding();
   const BakedFields& fields = deformer_.fields();
   ownJoints_.resize(binding.size());
@@ -55,6 +60,8 @@ IsoTracker::IsoTracker(const Rig& rig, ImplicitDeformer& deformer)
   }
 }
 
+IsoTracker::~IsoTracker() = default;
+
 TrackingState IsoTracker::bindState() const {
   TrackingState s;
   s.pose = bindPose(rig_);
@@ -63,7 +70,33 @@ TrackingState IsoTracker::bindState() const {
   return s;
 }
 
-void IsoTracker::step(TrackingState& state, const Pose& pose) {
+bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
+                              const std::vector<glm::vec3>& skinned) {
+  const std::vector<uint32_t>& file = mesh_->representative;
+  std::vector<bool> tested(mesh_->triangles.size());
+  bool any = false;
+  for (size_t t = 0; t < tested.size(); ++t) {
+    const glm::uvec3& c = mesh_->triangles[t];
+    tested[t] = state.contacts[c.x] >= 0 || state.contacts[c.y] >= 0 || state.contacts[c.z] >= 0;
+    any = any || tested[t];
+  }
+  if (!any) return false;
+  std::vector<glm::vec3> now(file.size());
+  for (size_t w = 0; w < file.size(); ++w)
+    now[w] = start[file[w]];
+  auto crossesAt = [&](const std::vector<glm::vec3>& x, const glm::uvec3& a, const glm::uvec3& b) {
+    return trianglesIntersect(x[file[a.x]], x[file[a.y]], x[file[a.z]], x[file[b.x]], x[file[b.y]],
+                              x[file[b.z]]);
+  };
+  for (const TrianglePair& p : crossings_->find(now, tested)) {
+    const glm::uvec3& a = mesh_->triangles[p.first];
+    const glm::uvec3& b = mesh_->triangles[p.second];
+    if (!crossesAt(state.positions, a, b) && !crossesAt(skinned, a, b)) return true;
+  }
+  return false;
+}
+
+void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
   const ImplicitSkinningParams& params = deformer_.params();
   const std::vector<glm::mat4> before = skinningMatrices(rig_, state.pose);
   const std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
@@ -120,6 +153,15 @@ void IsoTracker::step(TrackingState& state, const Pose& pose) {
             : to[v].apply(from[v].applyInverse(state.positions[v]));
     start[v] = s == 1.0f ? carried : glm::mix(base, carried, s);
   }
+  // Skin in contact that the carry makes cross went too far in one step for the correction to
+  // part it (the correction keeps what the start crosses): the arm's fold in 2.5-degree steps
+  // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
+  if (splits > 0 && carryCrosses(state, start, skinned)) {
+    const Pose half = interpolatePose(state.pose, pose, 0.5);
+    step(state, half, splits - 1);
+    step(state, pose, splits - 1);
+    return;
+  }
   const TrackingStep tracking{state.contacts, skinned};
   deformer_.correct(after, start, state.positions, &tracking);
   state.contacts = deformer_.lastContacts();
@@ -133,7 +175,8 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
   const Pose from = state.pose;
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
-    step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps));
+    step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
+         deformer_.params().tracking.maxSplits);
   }
 }
 

@@ -146,6 +146,8 @@ TEST(Params, CorrectionModeAndTracking) {
       std::string::npos);
   EXPECT_NE(refusal(R"({"tracking": {"side_lead": 1.5}})").find("tracking.side_lead"),
             std::string::npos);
+  EXPECT_NE(refusal(R"({"tracking": {"max_splits": 9}})").find("tracking.max_splits"),
+            std::string::npos);
   EXPECT_NE(refusal(R"({"tracking": {"steps": 3}})").find("tracking.steps"), std::string::npos);
 }
 

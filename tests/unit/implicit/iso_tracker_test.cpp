@@ -213,6 +213,31 @@ TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
   }
 }
 
+// A step whose carry makes skin in contact cross (where the state before and the base skinning
+// do not) goes as half steps (tracking.max_splits): unsplit, the fold in 2.5-degree steps crosses
+// from 142.5 degrees on (19, 39 and 99 pairs at 142.5, 145 and 150), split it is clean to 150.
+TEST(IsoTracker, SplitStepsKeepTheFoldApartTo150Degrees) {
+  ImplicitSkinningParams split = tracking();
+  split.tracking.maxSplits = 2;
+  ImplicitDeformer halved(arm().rig, arm().fields, split);
+  ImplicitDeformer whole(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> h, w;
+  size_t wholePairs = 0;
+  for (int frame = 0; frame <= 60; ++frame) {  // to 150 degrees
+    halved.deformFrame(frame, foldAt, h);
+    whole.deformFrame(frame, foldAt, w);
+    if (frame < 56) continue;
+    const QualityMetrics mh = measureQuality(arm().rest, h, {});
+    const size_t pw = measureQuality(arm().rest, w, {}).selfIntersections;
+    std::printf("fold %5.1f deg: %3zu pairs, volume %.4f split (%3zu unsplit)\n", 2.5 * frame,
+                mh.selfIntersections, *mh.volumeRatio, pw);
+    EXPECT_EQ(mh.selfIntersections, 0u) << frame;
+    EXPECT_NEAR(*mh.volumeRatio, 1.0, 0.02) << frame;
+    wholePairs += pw;
+  }
+  EXPECT_GT(wholePairs, 0u);
+}
+
 // The confidence scales a tracked correction from the pose's base skinning, not from the tracked
 // start: corrected again from its own result at the same pose, skin the fields explain only in
 // part stays where it is. (Scaled from the start, c of the rest of the way was added each time,

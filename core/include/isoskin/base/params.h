@@ -218,6 +218,15 @@ struct TrackingParams {
   /// contact surface by different amounts every step and fold over each other there.) false
   /// carries every vertex by its blend.
   bool rigidContacts = true;
+  /// Split steps: a step whose carried start has skin that was in contact crossing skin, where
+  /// neither the state it comes from nor this pose's base skinning crosses (the carry moved it
+  /// too far at once, and the correction keeps what the start crosses), goes as two half steps
+  /// instead, each split again the same way, at most this many times (2: quarters). The arm's
+  /// fold in 2.5-degree steps is then crossing-free to 150 degrees, but on characters the carry
+  /// makes such crossings at most steps, and the correction parts them: with 2, `compare` of a
+  /// clip (the bake included) took the male's Man_Clapping 7.9 s against 5.6, mannequiny's first
+  /// clip 24.8 s against 7.9. 0 (the default) never splits.
+  int maxSplits = 0;
 };
 
 struct ImplicitSkinningParams {

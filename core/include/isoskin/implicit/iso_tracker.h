@@ -11,7 +11,8 @@
 // transform alone: tracking.rigid_contacts), blended toward the stateless start where its
 // own bones are near their bind angles (tracking.rest_blend_degrees: the way back to the rest
 // shape), and corrected by ImplicitDeformer::correct with the previous contacts. A pose change
-// where a node turns more than tracking.max_step_degrees goes in equal interpolated steps.
+// where a node turns more than tracking.max_step_degrees goes in equal interpolated steps, and a
+// step whose carry makes skin in contact cross is halved (tracking.max_splits, off by default).
 //
 // Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
 // from the bind pose; frame N of a sequence from the bind pose through frames 0, 1, .. N. States
@@ -23,6 +24,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -35,6 +37,8 @@
 namespace isoskin {
 
 class ImplicitDeformer;
+class NewCrossings;
+struct RestMesh;
 
 struct TrackingState {
   Pose pose;                         ///< the pose the positions are corrected at
@@ -48,6 +52,7 @@ class IsoTracker {
 
   /// Both must outlive the tracker; uses the deformer's params().tracking and its correction.
   IsoTracker(const Rig& rig, ImplicitDeformer& deformer);
+  ~IsoTracker();
 
   /// The rest shape at the bind pose (bindPose): where every path starts.
   TrackingState bindState() const;
@@ -73,13 +78,21 @@ class IsoTracker {
     uint64_t key = 0;  // hash of the poses of frames 0 .. frame
     TrackingState state;
   };
-  /// One sub-step: correct at `pose` from `state` carried there.
-  void step(TrackingState& state, const Pose& pose);
+  /// One sub-step: correct at `pose` from `state` carried there; when the carried start has a
+  /// pair of crossing triangles with a vertex that was in contact, crossing neither in `state`
+  /// nor in this pose's base skinning, and `splits` > 0: two half steps instead, each with
+  /// splits - 1.
+  void step(TrackingState& state, const Pose& pose, int splits);
+  /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
+  bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
+                    const std::vector<glm::vec3>& skinned);
 
   const Rig& rig_;
   ImplicitDeformer& deformer_;
   std::vector<std::vector<int>> ownJoints_;  // per welded vertex: the joints of its own bones
   std::vector<int> homeJoint_;               // per welded vertex: its home bone's joint, or -1
+  std::shared_ptr<const RestMesh> mesh_;
+  std::unique_ptr<NewCrossings> crossings_;
   std::map<int, Cached> cache_;
   int lastFrame_ = -1;  // the cached frame kept besides the checkpoints
 };
