@@ -47,7 +47,8 @@ IsoTracker::IsoTracker(const Rig& rig, ImplicitDeformer& deformer)
     : rig_(rig),
       deformer_(deformer),
       mesh_(restMeshOf(rig)),
-      crossings_(std::make_unique<NewCrossings>(*mesh_)) {
+      crossings_(deformer.params().tracking.maxSplits > 0 ? std::make_unique<NewCrossings>(*mesh_)
+                                                          : nullptr) {
   const SkinBinding& binding = deformer_.binding();
   const BakedFields& fields = deformer_.fields();
   ownJoints_.resize(binding.size());
@@ -156,7 +157,7 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
   // Skin in contact that the carry makes cross went too far in one step for the correction to
   // part it (the correction keeps what the start crosses): the arm's fold in 2.5-degree steps
   // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
-  if (splits > 0 && carryCrosses(state, start, skinned)) {
+  if (splits > 0 && crossings_ && carryCrosses(state, start, skinned)) {
     const Pose half = interpolatePose(state.pose, pose, 0.5);
     step(state, half, splits - 1);
     step(state, pose, splits - 1);

@@ -92,7 +92,7 @@ class IsoTracker {
   std::vector<std::vector<int>> ownJoints_;  // per welded vertex: the joints of its own bones
   std::vector<int> homeJoint_;               // per welded vertex: its home bone's joint, or -1
   std::shared_ptr<const RestMesh> mesh_;
-  std::unique_ptr<NewCrossings> crossings_;
+  std::unique_ptr<NewCrossings> crossings_;  // only with tracking.max_splits > 0
   std::map<int, Cached> cache_;
   int lastFrame_ = -1;  // the cached frame kept besides the checkpoints
 };
