@@ -223,9 +223,9 @@ struct TrackingParams {
   /// too far at once, and the correction keeps what the start crosses), goes as two half steps
   /// instead, each split again the same way, at most this many times (2: quarters). The arm's
   /// fold in 2.5-degree steps is then crossing-free to 150 degrees, but on characters the carry
-  /// makes such crossings at most steps, and the correction parts them: with 2, `compare` of a
-  /// clip (the bake included) took the male's Man_Clapping 7.9 s against 5.6, mannequiny's first
-  /// clip 24.8 s against 7.9. 0 (the default) never splits.
+  /// makes such crossings at most steps, and the correction parts them: with 2 a clip takes 1.4
+  /// to 3 times as long (core/implicit/README.md, "Large steps and jumps"). 0 (the default)
+  /// never splits.
   int maxSplits = 0;
 };
 
