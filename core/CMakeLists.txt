@@ -45,6 +45,7 @@ add_library(isoskin_core
   implicit/contact_smoothing.cpp
   implicit/contact_surface.cpp
   implicit/side_repair.cpp
+  implicit/crossing_push.cpp
   implicit/arap_target.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp

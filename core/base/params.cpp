@@ -115,6 +115,9 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "intersection_guard", p.correction.intersectionGuard);
   v("correction", "intersection_halvings", p.correction.intersectionHalvings, Range<int>{0, 30});
   v("correction", "side_repair_rounds", p.correction.sideRepairRounds, Range<int>{0, 64});
+  v("correction", "crossing_push_rounds", p.correction.crossingPushRounds, Range<int>{0, 64});
+  v("correction", "crossing_push_stretch", p.correction.crossingPushStretch,
+    Range<double>{0.0, 1.0});
   v("correction", "fold_relaxation", p.correction.foldRelaxation);
   v("correction", "fold_span", p.correction.foldSpan, Range<int>{1, 50});
   v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});

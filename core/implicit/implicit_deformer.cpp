@@ -12,6 +12,7 @@
 #include "isoskin/base/error.h"
 #include "isoskin/implicit/arap_target.h"
 #include "isoskin/implicit/contact_surface.h"
+#include "isoskin/implicit/crossing_push.h"
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/implicit/side_repair.h"
@@ -449,6 +450,15 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded);
+  if (tracking && tracking->carried) {
+    tracking->carried->resize(rig_.vertexCount());
+    for (size_t v = 0; v < tracking->carried->size(); ++v)
+      (*tracking->carried)[v] = glm::vec3(positions_[rig_.welding.toWelded[v]]);
+  }
+  std::vector<bool> pushed(n);
+  if (c.intersectionGuard)
+    pushCrossingsApart(rest_, binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
+                       positions_, guarded, pushed);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 

@@ -17,8 +17,8 @@ IntersectionGuard::IntersectionGuard(const RestMesh& mesh, NewCrossings crossing
       bvh_(mesh.positions, mesh.triangles),
       crossings_(std::move(crossings)) {}
 
-std::vector<bool> IntersectionGuard::crossingVertices(const std::vector<glm::dvec3>& positions,
-                                                      const std::vector<bool>* of) {
+std::vector<TrianglePair> IntersectionGuard::crossingPairs(const std::vector<glm::dvec3>& positions,
+                                                           const std::vector<bool>* of) {
   std::vector<glm::vec3> now(positions.size());
   for (size_t w = 0; w < now.size(); ++w)
     now[w] = glm::vec3(positions[w]);
@@ -30,8 +30,13 @@ std::vector<bool> IntersectionGuard::crossingVertices(const std::vector<glm::dve
       tested[t] = (*of)[tri.x] || (*of)[tri.y] || (*of)[tri.z];
     }
   }
+  return crossings_.find(now, tested);
+}
+
+std::vector<bool> IntersectionGuard::crossingVertices(const std::vector<glm::dvec3>& positions,
+                                                      const std::vector<bool>* of) {
   std::vector<bool> out(positions.size());
-  for (const TrianglePair& p : crossings_.find(now, tested))
+  for (const TrianglePair& p : crossingPairs(positions, of))
     for (const uint32_t t : {p.first, p.second})
       for (int k = 0; k < 3; ++k)
         out[triangles_[t][k]] = true;

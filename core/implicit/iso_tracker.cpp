@@ -67,6 +67,7 @@ TrackingState IsoTracker::bindState() const {
   TrackingState s;
   s.pose = bindPose(rig_);
   s.positions = rig_.restPositions;
+  s.shown = rig_.restPositions;
   s.contacts.assign(deformer_.representatives().size(), -1);
   return s;
 }
@@ -163,8 +164,8 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
     step(state, pose, splits - 1);
     return;
   }
-  const TrackingStep tracking{state.contacts, skinned};
-  deformer_.correct(after, start, state.positions, &tracking);
+  const TrackingStep tracking{state.contacts, skinned, &state.positions};
+  deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;
 }
@@ -184,7 +185,7 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
 void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress) {
   TrackingState state = bindState();
   track(state, pose, progress);
-  out = std::move(state.positions);
+  out = std::move(state.shown);
 }
 
 void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
@@ -220,7 +221,7 @@ void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<g
   if (lastFrame_ >= 0 && lastFrame_ != frame && lastFrame_ % kCheckpointEvery != 0)
     cache_.erase(lastFrame_);
   lastFrame_ = frame;
-  out = state.positions;
+  out = state.shown;
 }
 
 }  // namespace isoskin

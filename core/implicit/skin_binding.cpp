@@ -61,8 +61,10 @@ SkinBinding bindSkin(const Rig& rig, const RestMesh& mesh, const GlobalField& fi
   std::vector<int> rigidBone;
   influenceBones(rig, mesh, field, params.influenceWeight, b.bones, rigidBone);
   // Own bones: the influences and their parent and child bones; a rigid component its bone.
+  b.rigid.resize(n);
   for (size_t w = 0; w < n; ++w) {
     std::vector<uint16_t>& own = b.bones[w];
+    b.rigid[w] = rigidBone[w] >= 0;
     if (rigidBone[w] >= 0) {
       own.assign(1, static_cast<uint16_t>(rigidBone[w]));
       continue;

@@ -176,6 +176,16 @@ struct CorrectionParams {
   /// bone's, which its home bone led at rest, goes back onto its side, and the intersection
   /// guard takes back what that makes cross. Both modes.
   int sideRepairRounds = 4;
+  /// Rounds of the crossing push, the last stage (implicit/crossing_push.h; 0: off): a corner of
+  /// a crossing pair that has gone through the other triangle's plane since rest goes back to
+  /// its rest side of it, kept where the mean distortion of its one-ring edges grows by at most
+  /// crossing_push_stretch, and the intersection guard takes back what that makes cross. Parts
+  /// the crossings the fields cannot: skin they do not explain, sides they did not set apart at
+  /// rest. Both modes; rigid components are never pushed. Over the 53 clips of the shared
+  /// models (core/implicit/README.md) 0.02 parted most and kept every edge target; 0.05 broke
+  /// one clip's mean edge target, 0 (no growth at all) left most lips-type crossings.
+  int crossingPushRounds = 4;
+  double crossingPushStretch = 0.02;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
   /// after the intersection guard. A fold: two triangles within fold_span edges of each other
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward

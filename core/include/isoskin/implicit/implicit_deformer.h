@@ -111,6 +111,10 @@ class IsoTracker;
 struct TrackingStep {
   const std::vector<int16_t>& priorContact;  ///< per welded vertex: last frame's contact or -1
   const std::vector<glm::vec3>& skinned;     ///< per file vertex: this pose's base skinning
+  /// Per file vertex, filled when given: the positions before the crossing push, which the next
+  /// step carries (pushed skin carried on crossed at the next step: the male's RunningJump at
+  /// frame 10, 2 pairs unpushed, 19 with the push of frame 9 carried).
+  std::vector<glm::vec3>* carried = nullptr;
 };
 
 class ImplicitDeformer : public Deformer {

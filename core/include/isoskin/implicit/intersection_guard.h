@@ -52,6 +52,12 @@ class IntersectionGuard {
   std::vector<bool> crossingVertices(const std::vector<glm::dvec3>& positions,
                                      const std::vector<bool>* of = nullptr);
 
+  /// The pairs those vertices are corners of (sorted; indices into triangles()).
+  std::vector<TrianglePair> crossingPairs(const std::vector<glm::dvec3>& positions,
+                                          const std::vector<bool>* of = nullptr);
+
+  const std::vector<glm::uvec3>& triangles() const { return triangles_; }
+
   const RestEdges& edges() const { return edges_; }
 
  private:

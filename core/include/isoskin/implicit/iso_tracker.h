@@ -43,6 +43,9 @@ struct RestMesh;
 struct TrackingState {
   Pose pose;                         ///< the pose the positions are corrected at
   std::vector<glm::vec3> positions;  ///< per file vertex: corrected, posed model frame
+  /// Per file vertex: `positions` after the crossing push (crossing_push.h), the skin shown;
+  /// the push is not carried to the next step.
+  std::vector<glm::vec3> shown;
   std::vector<int16_t> contacts;     ///< per welded vertex: the other bone of its contact, or -1
 };
 

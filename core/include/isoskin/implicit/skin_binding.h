@@ -50,6 +50,8 @@ struct SkinBinding {
   std::vector<std::vector<float>> lead;
   std::vector<double> radius;     ///< per vertex: r of its dominant bone's field (model units)
   std::vector<float> confidence;  ///< per vertex, in [0, 1]
+  /// Per vertex: in a component carried by one bone (weights >= 0.999), which moves rigidly.
+  std::vector<bool> rigid;
   /// Per vertex: the rest tangent plane's unit normal, outward: the own fields' gradient where
   /// it is not flat (correction.flat_gradient; the plane the relaxation uses when posed), the
   /// mesh normal elsewhere.

@@ -1,0 +1,101 @@
+#include "isoskin/implicit/crossing_push.h"
+
+#include <stdexcept>
+
+namespace isoskin {
+namespace {
+
+glm::dvec3 unitNormal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 n = glm::cross(b - a, c - a);
+  const double l = glm::length(n);
+  return l > 0.0 ? n / l : glm::dvec3(0.0);
+}
+
+// The mean distortion |l / l0 - 1| of w's one-ring edges at `positions` (0 without edges).
+double meanAround(const RestEdges& edges, size_t w, const std::vector<glm::dvec3>& positions) {
+  const VertexRows& rings = edges.neighbours();
+  if (rings.vertexCount() != positions.size() || rings.offsets[w + 1] == rings.offsets[w])
+    return 0.0;
+  double sum = 0.0;
+  for (uint32_t k = rings.offsets[w]; k < rings.offsets[w + 1]; ++k)
+    sum += edges.at(w, k, positions);
+  return sum / static_cast<double>(rings.offsets[w + 1] - rings.offsets[w]);
+}
+
+}  // namespace
+
+int pushCrossingsApart(const std::vector<glm::dvec3>& rest, const SkinBinding& binding,
+                       const CorrectionParams& params, const std::vector<glm::dvec3>& base,
+                       double stretchLimit, IntersectionGuard& guard, const std::vector<bool>& held,
+                       std::vector<glm::dvec3>& positions, std::vector<bool>& guarded,
+                       std::vector<bool>& pushed) {
+  const size_t n = positions.size();
+  if (binding.size() != n || rest.size() != n || base.size() != n || held.size() != n ||
+      guarded.size() != n || pushed.size() != n)
+    throw std::invalid_argument("pushCrossingsApart: one entry per welded vertex in every array");
+  std::vector<bool> movable(n);
+  bool any = false;
+  for (size_t w = 0; w < n; ++w) {
+    movable[w] = !binding.rigid[w];
+    any = any || movable[w];
+  }
+  const std::vector<glm::uvec3>& triangles = guard.triangles();
+  std::vector<glm::dvec3> sum(n);
+  std::vector<int> count(n);
+  int round = 0;
+  while (any && round < params.crossingPushRounds) {
+    const std::vector<TrianglePair> pairs = guard.crossingPairs(positions, &movable);
+    if (pairs.empty()) break;
+    std::fill(sum.begin(), sum.end(), glm::dvec3(0.0));
+    std::fill(count.begin(), count.end(), 0);
+    for (const TrianglePair& p : pairs)
+      for (int side = 0; side < 2; ++side) {
+        const glm::uvec3& a = triangles[side ? p.second : p.first];
+        const glm::uvec3& b = triangles[side ? p.first : p.second];
+        const glm::dvec3 restNormal = unitNormal(rest[b.x], rest[b.y], rest[b.z]);
+        const glm::dvec3 normal = unitNormal(positions[b.x], positions[b.y], positions[b.z]);
+        if (restNormal == glm::dvec3(0.0) || normal == glm::dvec3(0.0)) continue;
+        const double share = movable[b.x] || movable[b.y] || movable[b.z] ? 0.5 : 1.0;
+        for (int k = 0; k < 3; ++k) {
+          const uint32_t w = a[k];
+          if (!movable[w]) continue;
+          const double restSide = glm::dot(rest[w] - rest[b.x], restNormal) >= 0.0 ? 1.0 : -1.0;
+          const double offset = glm::dot(positions[w] - positions[b.x], normal);
+          if (offset * restSide >= 0.0) continue;
+          const double gap = params.contactGap * binding.radius[w];
+          sum[w] += share * (restSide * gap - offset) * normal;
+          ++count[w];
+        }
+      }
+    const std::vector<glm::dvec3> before = positions;
+    std::vector<glm::dvec3> all = positions;
+    for (size_t w = 0; w < n; ++w)
+      if (count[w] > 0) all[w] += sum[w] / static_cast<double>(count[w]);
+    // A corner pushed out of skin stretches or squeezes its edges, and over a whole clip that
+    // adds up (the horse's Sleep: mean edge distortion 0.0916 to 0.100 with every push kept);
+    // so a push is kept only where its one-ring's mean distortion grows by at most
+    // crossing_push_stretch, with the round's other pushes made.
+    bool moved = false;
+    for (size_t w = 0; w < n; ++w) {
+      if (count[w] == 0) continue;
+      const double now = meanAround(guard.edges(), w, all);
+      if (now <= meanAround(guard.edges(), w, before) ||
+          now <= meanAround(guard.edges(), w, base) + params.crossingPushStretch) {
+        positions[w] = all[w];
+        moved = true;
+      }
+    }
+    if (!moved) break;
+    ++round;
+    std::vector<bool> taken(n);
+    guard.apply(before, nullptr, held, params.intersectionHalvings, stretchLimit, positions, taken);
+    for (size_t w = 0; w < n; ++w) {
+      guarded[w] = guarded[w] || taken[w];
+      pushed[w] = pushed[w] || positions[w] != before[w];
+    }
+    if (positions == before) break;  // all taken back: another round would do the same
+  }
+  return round;
+}
+
+}  // namespace isoskin
