@@ -111,6 +111,7 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
     s.guarded += c.guarded ? 1 : 0;
     s.unfolded += c.unfolded ? 1 : 0;
     s.repaired += c.repaired ? 1 : 0;
+    s.pushed += c.pushed ? 1 : 0;
   }
   const double n = double(corrections.size());
   s.meanMagnitude /= n;
@@ -127,7 +128,7 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
                                   const CorrectionSummary& s, size_t top) {
   checkSizes(rig, frame);
   std::string out;
-  char line[256];
+  char line[512];
   const double pct = s.diagonal > 0.0 ? 100.0 / s.diagonal : 0.0;
   std::snprintf(line, sizeof line, "%zu vertices, %zu moved; stop reasons:", s.vertices, s.moved);
   out += line;
@@ -148,8 +149,9 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
   std::snprintf(line, sizeof line,
                 "confidence: mean %.3f, below 1 at %zu vertices; taken back where skin crossed "
                 "skin: %zu vertices; smoothed out of a fold: %zu vertices; put back to their "
-                "side of a crease: %zu vertices\n",
-                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded, s.repaired);
+                "side of a crease: %zu vertices; pushed back through skin they crossed: %zu "
+                "vertices\n",
+                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded, s.repaired, s.pushed);
   out += line;
   if (top == 0) return out;
   std::vector<size_t> order(frame.corrections.size());
@@ -185,7 +187,7 @@ std::string selfIntersectionText(const Rig& rig, const QualityRest& rest,
                       std::back_inserter(added));
   std::set_intersection(before.begin(), before.end(), after.begin(), after.end(),
                         std::back_inserter(kept));
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof line,
                 "new self-intersecting pairs: base %zu, corrected %zu (the correction adds %zu, "
                 "removes %zu, leaves %zu)\n",
@@ -203,18 +205,19 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   AtomicFile file(path);
   std::ostream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
-         "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded,repaired\n";
+         "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded,repaired,"
+         "pushed\n";
   char row[512];
   for (size_t v = 0; v < frame.corrections.size(); ++v) {
     const Correction& c = frame.corrections[v];
     const glm::vec3 b = frame.base[v], f = b + c.displacement;
     std::snprintf(row, sizeof row,
                   "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%."
-                  "9g,%.9g,%d,%d,%d\n",
+                  "9g,%.9g,%d,%d,%d,%d\n",
                   v, rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z,
                   f.x, f.y, f.z, c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude,
                   c.magnitude / diagonal, int(c.iterations), stopReasonName(c.stop), c.residual,
-                  c.confidence, int(c.guarded), int(c.unfolded), int(c.repaired));
+                  c.confidence, int(c.guarded), int(c.unfolded), int(c.repaired), int(c.pushed));
     out << row;
   }
   file.commit();
@@ -239,7 +242,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                   {"partly_trusted", s.partlyTrusted},
                   {"guarded", s.guarded},
                   {"unfolded", s.unfolded},
-                  {"repaired", s.repaired}};
+                  {"repaired", s.repaired},
+                  {"pushed", s.pushed}};
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r < kStopReasonCount; ++r)
     stops[stopReasonName(StopReason(r))] = s.stops[size_t(r)];
@@ -263,7 +267,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                     {"confidence", c.confidence},
                     {"guarded", c.guarded},
                     {"unfolded", c.unfolded},
-                    {"repaired", c.repaired}});
+                    {"repaired", c.repaired},
+                    {"pushed", c.pushed}});
   }
   j["vertices"] = std::move(rows);
   return j;

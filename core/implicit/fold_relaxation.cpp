@@ -60,7 +60,8 @@ bool FoldRelaxation::near(const TrianglePair& pair, int span) {
 
 size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, int rings,
                              int iterations, int rounds, double stretchLimit,
-                             std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed) {
+                             std::vector<glm::dvec3>& positions, std::vector<bool>& relaxed,
+                             std::vector<TrianglePair>* crossing) {
   const size_t n = positions.size();
   if (relaxed.size() != n || neighbours_.vertexCount() != n)
     throw std::invalid_argument("FoldRelaxation::apply: one entry per welded vertex");
@@ -228,6 +229,7 @@ size_t FoldRelaxation::apply(const std::vector<glm::mat4>& skinning, int span, i
   keepVolume(input, cluster, stretchLimit, positions);
   for (size_t w = 0; w < n; ++w)
     if (positions[w] != input[w]) relaxed[w] = true;
+  if (crossing) *crossing = crossings_.stillCrossing(initial, input, positions);
   return found;
 }
 

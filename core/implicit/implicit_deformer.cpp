@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -443,22 +442,23 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     for (size_t w = 0; w < n; ++w)
       guarded[w] = guarded[w] || again[w];
   }
-  std::vector<bool> repaired(n);
+  std::vector<bool> repaired(n), pushed(n);
   if (c.intersectionGuard)
     repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
                 positions_, guarded, repaired);
+  std::vector<TrianglePair> crossing;  // what crosses after the fold relaxation, for the push
+  const bool push = c.intersectionGuard && c.crossingPushRounds > 0;
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
-                           stretchLimit, positions_, unfolded);
+                           stretchLimit, positions_, unfolded, push ? &crossing : nullptr);
   if (tracking && tracking->carried) {
     tracking->carried->resize(rig_.vertexCount());
     for (size_t v = 0; v < tracking->carried->size(); ++v)
       (*tracking->carried)[v] = glm::vec3(positions_[rig_.welding.toWelded[v]]);
   }
-  std::vector<bool> pushed(n);
-  if (c.intersectionGuard)
+  if (push)
     pushCrossingsApart(rest_, binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
-                       positions_, guarded, pushed);
+                       positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 
@@ -493,6 +493,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.guarded = guarded[w];
     r.unfolded = unfolded[w];
     r.repaired = repaired[w];
+    r.pushed = pushed[w];
   }
 }
 

@@ -60,6 +60,10 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
     moved[w] = now[w] != was[w];
   }
   if (moved == std::vector<bool>(n, false)) return 0;  // (no correction, so no spike either)
+  std::vector<uint32_t> corrected;                     // a vertex taken back to `base` stays there
+  if (edges_.neighbours().vertexCount() == n)
+    for (size_t w = 0; w < n; ++w)
+      if (positions[w] != base[w]) corrected.push_back(static_cast<uint32_t>(w));
   // Every state of the guard lies between `base`, `lastStep` and `positions`: one tree for all
   // rounds.
   std::vector<Box3> boxes = triangleBoxes(now, triangles_);
@@ -103,12 +107,13 @@ int IntersectionGuard::apply(const std::vector<glm::dvec3>& base,
       for (uint32_t w : corners)
         if ((!free || !held[w]) && movable(w)) moved[w] = true;
     }
-    // A spike: of an edge past the limit, the end corrected further goes back.
+    // A spike: of an edge past the limit, the end corrected further goes back. Only edges with
+    // a corrected end can have one to take back (each seen from both ends when both are).
     const VertexRows& rings = edges_.neighbours();
-    for (size_t w = 0; w < n && rings.vertexCount() == n; ++w)
+    for (const uint32_t w : corrected)
       for (uint32_t k = rings.offsets[w]; k < rings.offsets[w + 1]; ++k) {
         const uint32_t u = rings.ids[k];
-        if (u < w || edges_.at(w, k, positions) <= stretchLimit) continue;
+        if (edges_.at(w, k, positions) <= stretchLimit) continue;
         const uint32_t far =
             glm::distance(positions[w], base[w]) >= glm::distance(positions[u], base[u])
                 ? static_cast<uint32_t>(w)

@@ -23,4 +23,22 @@ std::vector<TrianglePair> NewCrossings::find(const std::vector<glm::vec3>& now,
   return pairs;
 }
 
+std::vector<TrianglePair> NewCrossings::stillCrossing(const std::vector<TrianglePair>& pairs,
+                                                      const std::vector<glm::dvec3>& before,
+                                                      const std::vector<glm::dvec3>& now) const {
+  std::vector<TrianglePair> out;
+  for (const TrianglePair& p : pairs) {
+    const glm::uvec3& a = triangles_[p.first];
+    const glm::uvec3& b = triangles_[p.second];
+    const uint32_t corners[6] = {a.x, a.y, a.z, b.x, b.y, b.z};
+    bool moved = false;
+    for (const uint32_t w : corners)
+      moved = moved || now[w] != before[w];
+    auto at = [&](uint32_t w) { return glm::vec3(now[w]); };
+    if (!moved || trianglesIntersect(at(a.x), at(a.y), at(a.z), at(b.x), at(b.y), at(b.z)))
+      out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace isoskin

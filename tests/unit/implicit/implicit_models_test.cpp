@@ -11,10 +11,12 @@
 
 #include "isoskin/fields/fit_and_bake.h"
 #include "isoskin/implicit/implicit_deformer.h"
+#include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig_import.h"
+#include "isoskin/skinning/skinning.h"
 #include "test_models.h"
 
 namespace isoskin {
@@ -163,6 +165,46 @@ TEST(ImplicitOnModelsConfidence, SmoothAcrossEdges) {
               jump, mean, none, c.size());
   EXPECT_LE(jump, 1.0f / float(params.correction.confidenceRings + 1) + 1e-6f);
   EXPECT_GT(mean, 0.3);
+}
+
+// The horse's lips are modelled touching, and its Idle closes the jaw into them: DQS has new
+// crossings there from the first frame. The fields do not explain the lips (confidence 0), so
+// only the crossing push parts them: without it the implicit skin keeps every one of them.
+TEST(ImplicitOnModelsCrossingPush, PartsTheLipsTheJawClosesIntoEachOther) {
+  ISOSKIN_REQUIRE_MODELS();
+  ImportReport report;
+  const Rig rig = importRig(test::modelPath("mesh2motion_horse/horse-animations.glb"), report);
+  const AnimationClip& clip = rig.clips[static_cast<size_t>(rig.findClip("Idle"))];
+  const Pose pose = clipPose(rig, clip, 0.0f);
+  ImplicitSkinningParams params;
+  const BakedFields fields = fitAndBakeFields(rig, params);
+  const QualityRest rest = makeQualityRest(rig);
+  std::vector<glm::vec3> dqs, pushed, unpushed;
+  skinDqs(rig, skinningMatrices(rig, pose), dqs);
+  ImplicitDeformer(rig, fields, params).deform(pose, pushed);
+  params.correction.crossingPushRounds = 0;
+  ImplicitDeformer(rig, fields, params).deform(pose, unpushed);
+  const size_t inDqs = newIntersectingPairs(rest, dqs).size();
+  const size_t left = newIntersectingPairs(rest, unpushed).size();
+  const size_t after = newIntersectingPairs(rest, pushed).size();
+  std::printf("horse Idle frame 0: new pairs DQS %zu, implicit without the push %zu, with it %zu\n",
+              inDqs, left, after);
+  EXPECT_GE(inDqs, 10u);
+  EXPECT_EQ(left, inDqs);
+  EXPECT_EQ(after, 0u);
+
+  // Tracking shows the pushed skin, and carries the skin before the push to the next step.
+  ImplicitSkinningParams tracked;
+  tracked.correction.mode = CorrectionMode::Tracking;
+  ImplicitDeformer deformer(rig, fields, tracked);
+  IsoTracker tracker(rig, deformer);
+  TrackingState state = tracker.bindState();
+  tracker.track(state, pose);
+  const size_t carried = newIntersectingPairs(rest, state.positions).size();
+  std::printf("tracked: new pairs carried %zu, shown %zu\n", carried,
+              newIntersectingPairs(rest, state.shown).size());
+  EXPECT_EQ(newIntersectingPairs(rest, state.shown).size(), 0u);
+  EXPECT_GE(carried, 10u);
 }
 
 }  // namespace

@@ -2,23 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include "two_sheets.h"
+
 namespace isoskin {
 namespace {
 
 constexpr double kNoLimit = 1e9;  // no spike limit
 
-// Sheet A: a triangle in the plane z = 0 (vertices 0..2). Sheet B: a steep triangle above its
-// middle (vertices 3..5) whose lowest corner, vertex 3, is 0.05 above A in the base skinning.
-std::vector<glm::dvec3> baseSkin() {
-  return {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}, {0, 0, 0.05}, {0.2, 0, 1}, {-0.2, 0.1, 1}};
-}
+using test::twoSheets;
 
-RestMesh twoSheets() {
-  RestMesh m;
-  for (const glm::dvec3& p : baseSkin())
-    m.positions.push_back(glm::vec3(p));
-  m.triangles = {{0, 1, 2}, {3, 4, 5}};
-  return m;
+// The base skinning of the two sheets: their rest shape.
+std::vector<glm::dvec3> baseSkin() {
+  return test::twoSheetsRest();
 }
 
 TEST(IntersectionGuard, FindsTheCornersOfPairsThatCrossNowButNotAtRest) {
@@ -39,6 +34,23 @@ TEST(IntersectionGuard, FindsTheCornersOfPairsThatCrossNowButNotAtRest) {
   crossed.positions[3].z = -0.5f;
   IntersectionGuard atRest(crossed);
   EXPECT_EQ(atRest.crossingVertices(p), std::vector<bool>(6, false));
+}
+
+TEST(NewCrossings, StillCrossingRetestsThePairsWithACornerThatMoved) {
+  NewCrossings crossings(twoSheets());
+  std::vector<glm::dvec3> before = baseSkin();
+  before[3].z = -0.5;  // B's corner through A
+  const std::vector<glm::vec3> at(before.begin(), before.end());
+  const std::vector<TrianglePair> pairs = crossings.find(at, {});
+  ASSERT_EQ(pairs.size(), 1u);
+  std::vector<glm::dvec3> now = before;
+  now[3].z = -0.2;  // moved, still through
+  EXPECT_EQ(crossings.stillCrossing(pairs, before, now), pairs);
+  now[3].z = 0.01;  // back above A
+  EXPECT_TRUE(crossings.stillCrossing(pairs, before, now).empty());
+  // A pair none of whose corners moved is taken as crossing still, untested: the caller's
+  // `before` is where it crossed.
+  EXPECT_EQ(crossings.stillCrossing(pairs, baseSkin(), baseSkin()), pairs);
 }
 
 TEST(IntersectionGuard, TakesBackTheCorrectionUntilTheSheetsNoLongerCross) {

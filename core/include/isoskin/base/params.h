@@ -182,8 +182,8 @@ struct CorrectionParams {
   /// crossing_push_stretch, and the intersection guard takes back what that makes cross. Parts
   /// the crossings the fields cannot: skin they do not explain, sides they did not set apart at
   /// rest. Both modes; rigid components are never pushed. Over the 53 clips of the shared
-  /// models (core/implicit/README.md) 0.02 parted most and kept every edge target; 0.05 broke
-  /// one clip's mean edge target, 0 (no growth at all) left most lips-type crossings.
+  /// models (README.md, quality) 0.02 parted most and kept every edge target; 0.05 broke one
+  /// clip's mean edge target, 0 (no growth at all) left two thirds of one clip's crossings.
   int crossingPushRounds = 4;
   double crossingPushStretch = 0.02;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),

@@ -61,6 +61,9 @@ struct Correction {
   /// The side repair (side_repair.h) put it back to its own side of a crease, where it lay
   /// inside the other limb and its skin crossed skin.
   bool repaired = false;
+  /// The crossing push (crossing_push.h) moved it back through the plane of a triangle it
+  /// crossed, to the side it was on at rest.
+  bool pushed = false;
 };
 
 }  // namespace isoskin

@@ -40,6 +40,7 @@ struct CorrectionSummary {
   size_t guarded = 0;                            ///< vertices with Correction::guarded
   size_t unfolded = 0;                           ///< vertices with Correction::unfolded
   size_t repaired = 0;                           ///< vertices with Correction::repaired
+  size_t pushed = 0;                             ///< vertices with Correction::pushed
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.

@@ -45,11 +45,12 @@ class FoldRelaxation {
   /// as given (and any piece that this makes cross, too), and each piece kept gets back the volume
   /// its smoothing took (keepVolume, under the same edge bound). So the crossings after are a
   /// subset of those before. Sets relaxed[w] to true for the vertices it moved (and leaves the
-  /// other entries as they were); returns the number of folds it found at the start. Throws
-  /// std::invalid_argument when a size does not match.
+  /// other entries as they were); returns the number of folds it found at the start. With
+  /// `crossing`, fills it with the pairs that cross at `positions` after (sorted; folds or not),
+  /// for the stage after it. Throws std::invalid_argument when a size does not match.
   size_t apply(const std::vector<glm::mat4>& skinning, int span, int rings, int iterations,
                int rounds, double stretchLimit, std::vector<glm::dvec3>& positions,
-               std::vector<bool>& relaxed);
+               std::vector<bool>& relaxed, std::vector<TrianglePair>* crossing = nullptr);
 
  private:
   /// The smoothing takes volume (the one-ring means pull a crease in): each kept piece of it

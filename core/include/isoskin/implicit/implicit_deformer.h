@@ -63,7 +63,14 @@
 //    the gradient is flat), the fold is smoothed toward the rest shape's one-rings, kept only
 //    where every fold of a piece came apart, no edge stretched past the spike limit (max_stretch
 //    times the base's worst), and never adding a crossing; the volume it took is given back
-//    (fold_relaxation.h).
+//    (fold_relaxation.h);
+//  - last, the crossing push (crossing_push.h), in up to crossing_push_rounds rounds: a corner of
+//    a pair that still crosses, on the other side of the other triangle's plane than at rest,
+//    goes back along that plane's normal to its rest side, kept where the mean distortion of its
+//    one-ring's edges does not grow or stays within crossing_push_stretch of the base
+//    skinning's, and the guard takes back what that makes cross; rigid components never move.
+//    It parts what the fields cannot: skin they do not explain (confidence 0), sides they did
+//    not set apart at rest. In tracking mode the next step carries the skin before the push.
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
 // deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
@@ -112,8 +119,8 @@ struct TrackingStep {
   const std::vector<int16_t>& priorContact;  ///< per welded vertex: last frame's contact or -1
   const std::vector<glm::vec3>& skinned;     ///< per file vertex: this pose's base skinning
   /// Per file vertex, filled when given: the positions before the crossing push, which the next
-  /// step carries (pushed skin carried on crossed at the next step: the male's RunningJump at
-  /// frame 10, 2 pairs unpushed, 19 with the push of frame 9 carried).
+  /// step carries (pushed skin carried on crossed at the next step: a knee bent to 172 degrees,
+  /// 2 pairs the frame after unpushed, 19 with the push carried; core/implicit/README.md).
   std::vector<glm::vec3>* carried = nullptr;
 };
 

@@ -57,6 +57,7 @@ class IntersectionGuard {
                                           const std::vector<bool>* of = nullptr);
 
   const std::vector<glm::uvec3>& triangles() const { return triangles_; }
+  const NewCrossings& crossings() const { return crossings_; }
 
   const RestEdges& edges() const { return edges_; }
 

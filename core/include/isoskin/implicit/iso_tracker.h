@@ -46,7 +46,7 @@ struct TrackingState {
   /// Per file vertex: `positions` after the crossing push (crossing_push.h), the skin shown;
   /// the push is not carried to the next step.
   std::vector<glm::vec3> shown;
-  std::vector<int16_t> contacts;     ///< per welded vertex: the other bone of its contact, or -1
+  std::vector<int16_t> contacts;  ///< per welded vertex: the other bone of its contact, or -1
 };
 
 class IsoTracker {
@@ -65,7 +65,7 @@ class IsoTracker {
   void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
 
   /// `pose` tracked from the bind state (no cache: a posing slider gets the same skin however
-  /// it was dragged).
+  /// it was dragged); `out` is the skin shown (TrackingState::shown), here and in deformFrame.
   void deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress = noProgress());
   /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (frames
   /// below 0: from the bind pose straight to it), resuming from the cache. `progress` gets the

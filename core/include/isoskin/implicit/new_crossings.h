@@ -25,6 +25,13 @@ class NewCrossings {
   std::vector<TrianglePair> find(const std::vector<glm::vec3>& now,
                                  const std::vector<bool>& tested);
 
+  /// Of `pairs` (of these triangles, crossing at `before`), those that still cross at `now`
+  /// (both one position per welded vertex): a pair none of whose corners moved does, the others
+  /// are tested again (trianglesIntersect on float positions). Their order is kept.
+  std::vector<TrianglePair> stillCrossing(const std::vector<TrianglePair>& pairs,
+                                          const std::vector<glm::dvec3>& before,
+                                          const std::vector<glm::dvec3>& now) const;
+
  private:
   std::vector<glm::uvec3> triangles_;    // welded ids
   std::vector<TrianglePair> restPairs_;  // sorted
