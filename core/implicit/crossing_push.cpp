@@ -11,17 +11,6 @@ glm::dvec3 unitNormal(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
   return l > 0.0 ? n / l : glm::dvec3(0.0);
 }
 
-// The mean distortion |l / l0 - 1| of w's one-ring edges at `positions` (0 without edges).
-double meanAround(const RestEdges& edges, size_t w, const std::vector<glm::dvec3>& positions) {
-  const VertexRows& rings = edges.neighbours();
-  if (rings.vertexCount() != positions.size() || rings.offsets[w + 1] == rings.offsets[w])
-    return 0.0;
-  double sum = 0.0;
-  for (uint32_t k = rings.offsets[w]; k < rings.offsets[w + 1]; ++k)
-    sum += edges.at(w, k, positions);
-  return sum / static_cast<double>(rings.offsets[w + 1] - rings.offsets[w]);
-}
-
 }  // namespace
 
 int pushCrossingsApart(const std::vector<glm::dvec3>& rest, const SkinBinding& binding,
@@ -90,12 +79,14 @@ int pushCrossingsApart(const std::vector<glm::dvec3>& rest, const SkinBinding& b
     // nearly every push kept). So a push may not make a ring worse than it was, unless it stays
     // within crossing_push_stretch of the base skinning's (as the spike limit, the base is the
     // reference: the stages before may have stretched the ring already).
+    const RestEdges& edges = guard.edges();
+    const bool rings = edges.neighbours().vertexCount() == n;
     bool moved = false;
     for (size_t w = 0; w < n; ++w) {
       if (count[w] == 0) continue;
-      const double now = meanAround(guard.edges(), w, all);
-      if (now <= meanAround(guard.edges(), w, before) ||
-          now <= meanAround(guard.edges(), w, base) + params.crossingPushStretch) {
+      const double now = rings ? edges.meanAround(w, all) : 0.0;
+      if (!rings || now <= edges.meanAround(w, before) ||
+          now <= edges.meanAround(w, base) + params.crossingPushStretch) {
         positions[w] = all[w];
         moved = true;
       }

@@ -25,6 +25,14 @@ double RestEdges::around(size_t w, const std::vector<glm::dvec3>& positions) con
   return worst;
 }
 
+double RestEdges::meanAround(size_t w, const std::vector<glm::dvec3>& positions) const {
+  const uint32_t b = neighbours_.offsets[w], e = neighbours_.offsets[w + 1];
+  double sum = 0.0;
+  for (uint32_t k = b; k < e; ++k)
+    sum += at(w, k, positions);
+  return e > b ? sum / static_cast<double>(e - b) : 0.0;
+}
+
 double RestEdges::worst(const std::vector<glm::dvec3>& positions) const {
   double worst = 0.0;
   for (size_t w = 0; w < neighbours_.vertexCount(); ++w)

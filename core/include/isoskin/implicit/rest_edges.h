@@ -20,6 +20,8 @@ class RestEdges {
   /// The largest edge distortion |l / l0 - 1| around welded vertex w at `positions` (one entry
   /// per welded vertex, any frame: lengths only); edges of zero rest length count 0.
   double around(size_t w, const std::vector<glm::dvec3>& positions) const;
+  /// The mean of the same distortions around w (0 for a vertex without edges).
+  double meanAround(size_t w, const std::vector<glm::dvec3>& positions) const;
   /// The distortion of one-ring entry k of w (neighbours().ids[k], k in w's row).
   double at(size_t w, uint32_t k, const std::vector<glm::dvec3>& positions) const;
   /// The largest over the whole mesh.
