@@ -76,13 +76,13 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                               const std::vector<glm::vec3>& skinned) {
   const std::vector<uint32_t>& file = mesh_->representative;
   std::vector<bool> tested(mesh_->triangles.size());
-  bool any = false;
+  size_t inContact = 0;
   for (size_t t = 0; t < tested.size(); ++t) {
     const glm::uvec3& c = mesh_->triangles[t];
     tested[t] = state.contacts[c.x] >= 0 || state.contacts[c.y] >= 0 || state.contacts[c.z] >= 0;
-    any = any || tested[t];
+    inContact += tested[t];
   }
-  if (!any) return false;
+  if (inContact == 0) return false;
   std::vector<glm::vec3> now(file.size());
   for (size_t w = 0; w < file.size(); ++w)
     now[w] = start[file[w]];
@@ -90,15 +90,37 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
     return trianglesIntersect(x[file[a.x]], x[file[a.y]], x[file[a.z]], x[file[b.x]], x[file[b.y]],
                               x[file[b.z]]);
   };
+  // Only two sheets pressed into each other (a corner of each was in contact with the other's
+  // home bone), and only where the carry takes a share of the skin in contact across at once:
+  // a limb folding onto another carries its whole contact region into the other limb. A few
+  // triangles of skin in contact crossing happen at most steps of a character's clip, and the
+  // correction parts them (tracking.split_share).
+  const std::vector<int>& home = deformer_.binding().home;
+  auto pressedInto = [&](const glm::uvec3& a, const glm::uvec3& b) {
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (state.contacts[a[i]] >= 0 && state.contacts[a[i]] == home[b[k]]) return true;
+    return false;
+  };
+  std::vector<bool> crossing(tested.size());
+  size_t crossed = 0;
   for (const TrianglePair& p : crossings_->find(now, tested)) {
     const glm::uvec3& a = mesh_->triangles[p.first];
     const glm::uvec3& b = mesh_->triangles[p.second];
-    if (!crossesAt(state.positions, a, b) && !crossesAt(skinned, a, b)) return true;
+    if (!pressedInto(a, b) || !pressedInto(b, a) || crossesAt(state.positions, a, b) ||
+        crossesAt(skinned, a, b))
+      continue;
+    for (const uint32_t t : {p.first, p.second})
+      if (!crossing[t]) {
+        crossing[t] = true;
+        ++crossed;
+      }
   }
-  return false;
+  return crossed > 0 && static_cast<double>(crossed) >=
+                            deformer_.params().tracking.splitShare * static_cast<double>(inContact);
 }
 
-void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
+void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool shown) {
   const ImplicitSkinningParams& params = deformer_.params();
   const std::vector<glm::mat4> before = skinningMatrices(rig_, state.pose);
   const std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
@@ -160,11 +182,11 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
   // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
   if (splits > 0 && crossings_ && carryCrosses(state, start, skinned)) {
     const Pose half = interpolatePose(state.pose, pose, 0.5);
-    step(state, half, splits - 1);
-    step(state, pose, splits - 1);
+    step(state, half, splits - 1, false);
+    step(state, pose, splits - 1, shown);
     return;
   }
-  const TrackingStep tracking{state.contacts, skinned, &state.positions};
+  const TrackingStep tracking{state.contacts, skinned, &state.positions, shown};
   deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;
@@ -178,7 +200,7 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
-         deformer_.params().tracking.maxSplits);
+         deformer_.params().tracking.maxSplits, i == steps);
   }
 }
 

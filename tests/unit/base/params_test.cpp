@@ -148,6 +148,8 @@ TEST(Params, CorrectionModeAndTracking) {
             std::string::npos);
   EXPECT_NE(refusal(R"({"tracking": {"max_splits": 9}})").find("tracking.max_splits"),
             std::string::npos);
+  EXPECT_NE(refusal(R"({"tracking": {"split_share": 1.5}})").find("tracking.split_share"),
+            std::string::npos);
   EXPECT_NE(refusal(R"({"tracking": {"steps": 3}})").find("tracking.steps"), std::string::npos);
 }
 

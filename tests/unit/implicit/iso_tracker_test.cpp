@@ -213,14 +213,15 @@ TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
   }
 }
 
-// A step whose carry makes skin in contact cross (where the state before and the base skinning
-// do not) goes as half steps (tracking.max_splits): unsplit, the fold in 2.5-degree steps crosses
-// from 142.5 degrees on (19, 39 and 99 pairs at 142.5, 145 and 150), split it is clean to 150.
+// A step whose carry makes two sheets of skin pressed into each other cross (where the state
+// before and the base skinning do not) goes as half steps (tracking.max_splits, the default 2):
+// unsplit, the fold in 2.5-degree steps crosses from 142.5 degrees on (17, 39 and 93 pairs at
+// 142.5, 145 and 150), split it is clean to 150.
 TEST(IsoTracker, SplitStepsKeepTheFoldApartTo150Degrees) {
-  ImplicitSkinningParams split = tracking();
-  split.tracking.maxSplits = 2;
-  ImplicitDeformer halved(arm().rig, arm().fields, split);
-  ImplicitDeformer whole(arm().rig, arm().fields, tracking());
+  ImplicitSkinningParams unsplit = tracking();
+  unsplit.tracking.maxSplits = 0;
+  ImplicitDeformer halved(arm().rig, arm().fields, tracking());
+  ImplicitDeformer whole(arm().rig, arm().fields, unsplit);
   std::vector<glm::vec3> h, w;
   size_t wholePairs = 0;
   for (int frame = 0; frame <= 60; ++frame) {  // to 150 degrees
@@ -236,6 +237,18 @@ TEST(IsoTracker, SplitStepsKeepTheFoldApartTo150Degrees) {
     wholePairs += pw;
   }
   EXPECT_GT(wholePairs, 0u);
+  // And in 1.25-degree steps (12 pairs at 150 degrees unsplit).
+  const AnimationClip& clip = arm().rig.clips[static_cast<size_t>(arm().rig.findClip("fold"))];
+  const PoseAtFrame fine = [&](int frame) {
+    return clipPose(arm().rig, clip, static_cast<float>(frame / (2.0 * kFps)));
+  };
+  ImplicitDeformer finer(arm().rig, arm().fields, tracking());
+  for (int frame = 112; frame <= 120; frame += 2) {
+    finer.deformFrame(frame, fine, h);
+    const size_t pairs = measureQuality(arm().rest, h, {}).selfIntersections;
+    std::printf("fold %6.2f deg in 1.25 degree steps: %3zu pairs split\n", 1.25 * frame, pairs);
+    EXPECT_EQ(pairs, 0u) << frame;
+  }
 }
 
 // The confidence scales a tracked correction from the pose's base skinning, not from the tracked
@@ -307,9 +320,12 @@ TEST(IsoTracker, SkinInContactKeepsItsOrderAtFineSteps) {
   const PoseAtFrame fine = [&](int frame) {
     return clipPose(rig, clip, static_cast<float>(frame / (2.0 * kFps)));
   };
-  ImplicitSkinningParams blend = tracking();
+  // Without split steps, which part the blended carry's crossings too: the carry alone.
+  ImplicitSkinningParams carry = tracking();
+  carry.tracking.maxSplits = 0;
+  ImplicitSkinningParams blend = carry;
   blend.tracking.rigidContacts = false;
-  ImplicitDeformer rigid(rig, arm().fields, tracking());
+  ImplicitDeformer rigid(rig, arm().fields, carry);
   ImplicitDeformer blended(rig, arm().fields, blend);
   std::vector<glm::vec3> r, b;
   size_t blendedPairs = 0;

@@ -30,13 +30,15 @@ std::vector<glm::vec3> unweld(const Rig& rig, const std::vector<glm::dvec3>& wel
   return out;
 }
 
-// The fold under tracking at 140 degrees without the repair: at the arm's sides, beside the
-// crease, skin of each limb lies a hair inside the other and the two skins cross. The repair
-// puts those vertices back on their side and takes away crossings without adding any.
+// The fold under tracking at 140 degrees without the repair (and without split steps, which
+// keep it apart there too): at the arm's sides, beside the crease, skin of each limb lies a
+// hair inside the other and the two skins cross. The repair puts those vertices back on their
+// side and takes away crossings without adding any.
 TEST(SideRepair, PutsSkinPastACreaseBackOnItsSideWithoutNewCrossings) {
   ImplicitSkinningParams params;
   params.correction.mode = CorrectionMode::Tracking;
   params.correction.sideRepairRounds = 0;
+  params.tracking.maxSplits = 0;
   ImplicitDeformer d(arm().rig, arm().fields, params);
   std::vector<glm::vec3> out;
   const int frame = 56;

@@ -228,15 +228,21 @@ struct TrackingParams {
   /// contact surface by different amounts every step and fold over each other there.) false
   /// carries every vertex by its blend.
   bool rigidContacts = true;
-  /// Split steps: a step whose carried start has skin that was in contact crossing skin, where
-  /// neither the state it comes from nor this pose's base skinning crosses (the carry moved it
-  /// too far at once, and the correction keeps what the start crosses), goes as two half steps
-  /// instead, each split again the same way, at most this many times (2: quarters). The arm's
-  /// fold in 2.5-degree steps is then crossing-free to 150 degrees, but on characters the carry
-  /// makes such crossings at most steps, and the correction parts them: with 2 a clip takes 1.4
-  /// to 3 times as long (core/implicit/README.md, "Large steps and jumps"). 0 (the default)
-  /// never splits.
-  int maxSplits = 0;
+  /// Split steps: a step whose carried start has two sheets of skin pressed into each other
+  /// crossing (a corner of each triangle was in contact with the other's home bone), where
+  /// neither the state it comes from nor this pose's base skinning crosses, goes as two half
+  /// steps instead, each split again the same way, at most this many times (2: quarters). The
+  /// carry moved such skin too far at once, and the correction keeps what its start crosses: the
+  /// arm's fold in 2.5-degree steps crossed from 142.5 degrees on without splits, and is
+  /// crossing-free to 150 with 2 (core/implicit/README.md, "Large steps and jumps"). 0 never
+  /// splits.
+  int maxSplits = 2;
+  /// The share of the triangles with a corner in contact that such crossing pairs must take for
+  /// a step to split. A limb folding onto another carries much of its contact region across at
+  /// once (the arm's fold: 10 to 42% at every step that splits); skin pressed at a character's
+  /// shoulder has a few triangles across at most steps (0.3 to 3% on a clapping clip), which the
+  /// correction parts: split there too, that clip took 1.7 times as long for no fewer pairs.
+  double splitShare = 0.05;
 };
 
 struct ImplicitSkinningParams {

@@ -12,7 +12,8 @@
 // own bones are near their bind angles (tracking.rest_blend_degrees: the way back to the rest
 // shape), and corrected by ImplicitDeformer::correct with the previous contacts. A pose change
 // where a node turns more than tracking.max_step_degrees goes in equal interpolated steps, and a
-// step whose carry makes skin in contact cross is halved (tracking.max_splits, off by default).
+// step whose carry takes much skin in contact across other skin pressed into it is halved
+// (tracking.max_splits, tracking.split_share).
 //
 // Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
 // from the bind pose; frame N of a sequence from the bind pose through frames 0, 1, .. N. States
@@ -81,11 +82,13 @@ class IsoTracker {
     uint64_t key = 0;  // hash of the poses of frames 0 .. frame
     TrackingState state;
   };
-  /// One sub-step: correct at `pose` from `state` carried there; when the carried start has a
-  /// pair of crossing triangles with a vertex that was in contact, crossing neither in `state`
-  /// nor in this pose's base skinning, and `splits` > 0: two half steps instead, each with
-  /// splits - 1.
-  void step(TrackingState& state, const Pose& pose, int splits);
+  /// One sub-step: correct at `pose` from `state` carried there; when the carried start has
+  /// pairs of crossing triangles each with a corner that was in contact with the other's home
+  /// bone, crossing neither in `state` nor in this pose's base skinning, over at least
+  /// tracking.split_share of the triangles in contact, and `splits` > 0: two half steps
+  /// instead, each with splits - 1. `shown`: whether `state.shown` is asked for
+  /// (false on the way: the crossing push is left out).
+  void step(TrackingState& state, const Pose& pose, int splits, bool shown);
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
