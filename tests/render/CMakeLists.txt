@@ -85,6 +85,14 @@ isoskin_render_test(arm_figure3_implicit plot THRESHOLD 0.005
                     ARGS default ${bend} --values implicit --resolution 32 --size 640x300)
 isoskin_render_test(arm_bend120_implicit_stops render THRESHOLD 0.005
                     ARGS default ${bend} ${implicit} --layers mesh,stops ${small})
+# The fold tracked to 150 degrees (2.5 degrees a frame), from below the elbow, DQS beside it:
+# DQS's forearm sinks into the upper arm (280 crossing pairs); tracking's two skins meet along a
+# contact and bulge beside it (0 pairs, a wavy contact line). The fields at their default
+# resolution, as measured in core/implicit/README.md.
+isoskin_render_test(arm_fold150_dqs_tracking render THRESHOLD 0.005
+                    ARGS default --clip fold --fps 33 --frame 60 --method dqs,implicit
+                    --params ${PROJECT_SOURCE_DIR}/tests/quality/tracking.json --focus elbow
+                    --view 0,-30 ${small})
 
 # The harness itself: messages and exit codes without a display, unknown backends and layers,
 # and a render that differs from its reference (exit 1, a difference image beside the output).
