@@ -91,10 +91,10 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                               x[file[b.z]]);
   };
   // Only two sheets pressed into each other (a corner of each was in contact with the other's
-  // home bone), and only where the carry takes a share of the skin in contact across at once:
-  // a limb folding onto another carries its whole contact region into the other limb. A few
-  // triangles of skin in contact crossing happen at most steps of a character's clip, and the
-  // correction parts them (tracking.split_share).
+  // home bone): a limb folding onto another. Skin in contact crossing any other skin is common
+  // on characters, and the correction parts it (split on it, a character's clip took up to 3
+  // times as long); and only where a share of the skin in contact crosses at once
+  // (tracking.split_share), as where a limb folds onto another.
   const std::vector<int>& home = deformer_.binding().home;
   auto pressedInto = [&](const glm::uvec3& a, const glm::uvec3& b) {
     for (int i = 0; i < 3; ++i)

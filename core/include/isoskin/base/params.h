@@ -238,10 +238,11 @@ struct TrackingParams {
   /// splits.
   int maxSplits = 2;
   /// The share of the triangles with a corner in contact that such crossing pairs must take for
-  /// a step to split. A limb folding onto another carries much of its contact region across at
-  /// once (the arm's fold: 10 to 42% at every step that splits); skin pressed at a character's
-  /// shoulder has a few triangles across at most steps (0.3 to 3% on a clapping clip), which the
-  /// correction parts: split there too, that clip took 1.7 times as long for no fewer pairs.
+  /// a step to split (0: any such pair). A folding arm carries 3 to 42% of them across at once,
+  /// skin pressed together on characters 0.3 to 7% (a shoulder while clapping at most 3%, a knee
+  /// bent to 172 degrees 7%): a cut on a continuum, made for time. At 0 the clapping clip's
+  /// tracking took 1.5 to 2.2 times as long, for fewer pairs on some clips and more on others
+  /// (core/implicit/README.md, "Large steps and jumps").
   double splitShare = 0.05;
 };
 

@@ -12,7 +12,7 @@
 // own bones are near their bind angles (tracking.rest_blend_degrees: the way back to the rest
 // shape), and corrected by ImplicitDeformer::correct with the previous contacts. A pose change
 // where a node turns more than tracking.max_step_degrees goes in equal interpolated steps, and a
-// step whose carry takes much skin in contact across other skin pressed into it is halved
+// step whose carry takes skin in contact across other skin pressed into it is halved
 // (tracking.max_splits, tracking.split_share).
 //
 // Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
