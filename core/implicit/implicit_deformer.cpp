@@ -447,7 +447,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
                 positions_, guarded, repaired);
   std::vector<TrianglePair> crossing;  // what crosses after the fold relaxation, for the push
-  const bool push = c.intersectionGuard && c.crossingPushRounds && (!tracking || tracking->shown);
+  const bool push = c.intersectionGuard && c.crossingPushRounds > 0;
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded, push ? &crossing : nullptr);

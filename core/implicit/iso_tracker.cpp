@@ -91,10 +91,9 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                               x[file[b.z]]);
   };
   // Only two sheets pressed into each other (a corner of each was in contact with the other's
-  // home bone): a limb folding onto another. Skin in contact crossing any other skin is common
-  // on characters, and the correction parts it (split on it, a character's clip took up to 3
-  // times as long); and only where a share of the skin in contact crosses at once
-  // (tracking.split_share), as where a limb folds onto another.
+  // home bone), over tracking.split_share of the skin in contact: a limb folding onto another.
+  // Skin in contact crossing other skin is common on characters, and the correction parts it
+  // (split on it, a character's clip took up to 3 times as long).
   const std::vector<int>& home = deformer_.binding().home;
   auto pressedInto = [&](const glm::uvec3& a, const glm::uvec3& b) {
     for (int i = 0; i < 3; ++i)
@@ -120,7 +119,7 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                             deformer_.params().tracking.splitShare * static_cast<double>(inContact);
 }
 
-void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool shown) {
+void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
   const ImplicitSkinningParams& params = deformer_.params();
   const std::vector<glm::mat4> before = skinningMatrices(rig_, state.pose);
   const std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
@@ -182,11 +181,11 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool s
   // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
   if (splits > 0 && crossings_ && carryCrosses(state, start, skinned)) {
     const Pose half = interpolatePose(state.pose, pose, 0.5);
-    step(state, half, splits - 1, false);
-    step(state, pose, splits - 1, shown);
+    step(state, half, splits - 1);
+    step(state, pose, splits - 1);
     return;
   }
-  const TrackingStep tracking{state.contacts, skinned, &state.positions, shown};
+  const TrackingStep tracking{state.contacts, skinned, &state.positions};
   deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;
@@ -200,7 +199,7 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
-         deformer_.params().tracking.maxSplits, i == steps);
+         deformer_.params().tracking.maxSplits);
   }
 }
 

@@ -122,9 +122,6 @@ struct TrackingStep {
   /// step carries (pushed skin carried on crossed at the next step: a knee bent to 172 degrees,
   /// 2 pairs the frame after unpushed, 19 with the push carried; core/implicit/README.md).
   std::vector<glm::vec3>* carried = nullptr;
-  /// false for a sub-step on the way to the pose asked, whose output nobody sees: the crossing
-  /// push, which only changes the output, is left out (the same carried positions).
-  bool shown = true;
 };
 
 class ImplicitDeformer : public Deformer {

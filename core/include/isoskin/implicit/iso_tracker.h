@@ -86,9 +86,8 @@ class IsoTracker {
   /// pairs of crossing triangles each with a corner that was in contact with the other's home
   /// bone, crossing neither in `state` nor in this pose's base skinning, over at least
   /// tracking.split_share of the triangles in contact, and `splits` > 0: two half steps
-  /// instead, each with splits - 1. `shown`: whether `state.shown` is asked for
-  /// (false on the way: the crossing push is left out).
-  void step(TrackingState& state, const Pose& pose, int splits, bool shown);
+  /// instead, each with splits - 1.
+  void step(TrackingState& state, const Pose& pose, int splits);
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
