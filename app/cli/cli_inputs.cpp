@@ -92,7 +92,7 @@ Rig loadModel(const std::string& model, const std::vector<std::string>& anims,
 const AnimationClip* findClipOption(const Rig& rig, const std::string& name) {
   if (name.empty()) return nullptr;
   const int c = rig.findClip(name);
-  if (c < 0) throw InputError("--clip", "the model has no clip '" + name + "'");
+  if (c < 0) throw InputError("--clip", "the model has " + rig.missingClip(name));
   return &rig.clips[static_cast<size_t>(c)];
 }
 

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <stdexcept>
 
 #include "cli_inputs.h"
 #include "commands.h"
 #include "isoskin/base/error.h"
+#include "isoskin/io/frame_range.h"
 #include "isoskin/rig/rig_import.h"
 #include "isoskin/ui/offscreen.h"
 
@@ -59,19 +59,7 @@ PosedRig loadPosedRig(const PoseOptions& o) {
   }
   if (clip != nullptr) {
     const int last = static_cast<int>(std::lround(clip->duration * o.fps));
-    int frame = 0;
-    if (o.frame == "last") {
-      frame = last;
-    } else if (!o.frame.empty()) {
-      try {
-        size_t used = 0;
-        frame = std::stoi(o.frame, &used);
-        if (used != o.frame.size() || frame < 0) throw std::invalid_argument("frame");
-      } catch (const std::exception&) {
-        throw InputError("--frame",
-                         "expected a frame number >= 0 or 'last', got '" + o.frame + "'");
-      }
-    }
+    const int frame = o.frame.empty() ? 0 : parseFrame(o.frame, last);
     out.pose = clipPose(rig, *clip, static_cast<float>(frame / o.fps));
     out.description = "clip " + clip->name + " frame " + std::to_string(frame);
     out.clip = static_cast<int>(clip - rig.clips.data());

@@ -38,6 +38,13 @@ FrameRange parseFrameRange(const std::string& text, const std::string& option) {
   return r;
 }
 
+int parseFrame(const std::string& text, int last, const std::string& option) {
+  if (text == "last") return last;
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(option, "expected a frame number >= 0 or 'last', got '" + text + "'");
+  return std::stoi(text);
+}
+
 FrameRange clipFrames(float seconds, double fps) {
   FrameRange r;
   r.last = static_cast<int>(std::lround(static_cast<double>(seconds) * fps));

@@ -22,10 +22,31 @@ int Rig::findNode(const std::string& n) const {
 int Rig::findClip(const std::string& nameOrIndex) const {
   for (size_t c = 0; c < clips.size(); ++c)
     if (clips[c].name == nameOrIndex) return static_cast<int>(c);
-  if (nameOrIndex.empty() || nameOrIndex.find_first_not_of("0123456789") != std::string::npos)
-    return -1;
-  const unsigned long i = std::stoul(nameOrIndex);
-  return i < clips.size() ? static_cast<int>(i) : -1;
+  if (!nameOrIndex.empty() && nameOrIndex.find_first_not_of("0123456789") == std::string::npos) {
+    if (nameOrIndex.size() > 9) return -1;  // past any clip count (and past what stoul reads)
+    const unsigned long i = std::stoul(nameOrIndex);
+    return i < clips.size() ? static_cast<int>(i) : -1;
+  }
+  int found = -1;
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const std::string& full = clips[c].name;
+    const size_t bar = full.rfind('|');
+    if (bar == std::string::npos || full.compare(bar + 1, std::string::npos, nameOrIndex) != 0)
+      continue;
+    if (found >= 0) return -1;  // two armatures' actions of that name: only the full one will do
+    found = static_cast<int>(c);
+  }
+  return found;
+}
+
+std::string Rig::missingClip(const std::string& nameOrIndex) const {
+  if (clips.empty()) return "no clip '" + nameOrIndex + "' (it has no clips)";
+  constexpr size_t kListed = 12;
+  std::string list;
+  for (size_t c = 0; c < clips.size() && c < kListed; ++c)
+    list += (c == 0 ? "'" : ", '") + clips[c].name + "'";
+  if (clips.size() > kListed) list += " and " + std::to_string(clips.size() - kListed) + " more";
+  return "no clip '" + nameOrIndex + "' (clips: " + list + ")";
 }
 
 float Rig::boundingDiagonal() const {

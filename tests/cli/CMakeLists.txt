@@ -60,7 +60,11 @@ isoskin_cli_test(deform_rotate 0 ARGS deform default --rotate elbow=90,0,0 --met
 isoskin_cli_test(deform_bad_rotate 1 ARGS deform default --rotate knee=90,0,0 --method lbs -o ${tmp}/r.pc2
                  STDERR "no joint named 'knee'" NO_FILE ${tmp}/r.pc2)
 isoskin_cli_test(deform_unknown_clip 1 ARGS deform default --clip run --method lbs -o ${tmp}/c.pc2
-                 STDERR "no clip 'run'" NO_FILE ${tmp}/c.pc2)
+                 STDERR "no clip 'run' \\(clips: 'bend', 'twist', 'fold'\\)" NO_FILE ${tmp}/c.pc2)
+# Blender's "Armature|Action" clips answer to the action's name alone.
+isoskin_cli_test(compare_clip_by_action_name 0 MODELS ARGS compare
+                 ${models}/quaternius_smooth_male/Smooth_Male_Casual.fbx --clip Man_RunningJump
+                 --frames 0:0 --methods lbs STDOUT "clip HumanArmature.Man_RunningJump, 1 frames")
 isoskin_cli_test(deform_unknown_output 2 ARGS deform default --method lbs -o ${tmp}/out.fbx
                  STDERR "out.fbx' is not an output format: use .glb.*.gltf.*.pc2.*.mdd.*\\{frame\\}"
                  NO_FILE ${tmp}/out.fbx)

@@ -151,4 +151,29 @@ endif()
 if(TARGET isoskin)
   isoskin_render_harness(gui_no_display 1 ARGS env -u DISPLAY -u WAYLAND_DISPLAY
                          -u QT_QPA_PLATFORM $<TARGET_FILE:isoskin> STDERR "no display")
+  # The inspector's options are checked as isoskin-cli's are: refused with the option named.
+  set(gui sh ${CMAKE_CURRENT_SOURCE_DIR}/with_display.sh $<TARGET_FILE:isoskin>)
+  set(gui_shot --screenshot ${render_out}/gui_refused.png)
+  isoskin_render_harness(gui_unknown_clip 1 ARGS ${gui} default --clip run ${gui_shot}
+                         STDERR "--clip: the model has no clip 'run' \\(clips: 'bend'")
+  isoskin_render_harness(gui_bad_frame 1 ARGS ${gui} default --clip bend --frame 1.5 ${gui_shot}
+                         STDERR "--frame: expected a frame number >= 0 or 'last', got '1.5'")
+  isoskin_render_harness(gui_unknown_bone 1 ARGS ${gui} default --bone knee ${gui_shot}
+                         STDERR "--bone: the model has no bone 'knee'")
+  isoskin_render_harness(gui_unknown_method 1 ARGS ${gui} default --method mush ${gui_shot}
+                         STDERR "--method: 'mush' is not one of implicit")
+  isoskin_render_harness(gui_unknown_layer 1 ARGS ${gui} default --layers mesh,bogus ${gui_shot}
+                         STDERR "--layers: unknown layer 'bogus'")
+  isoskin_render_harness(gui_bad_size 1 ARGS ${gui} default --size 800by600 ${gui_shot}
+                         STDERR "--size: '800by600': expected WIDTHxHEIGHT")
+  if(IS_DIRECTORY "${ISOSKIN_MODELS_DIR}")
+    # A model opened in the background: the clip is checked once it is in.
+    isoskin_render_harness(gui_unknown_clip_of_a_model 1 ARGS ${gui}
+                           ${ISOSKIN_MODELS_DIR}/fox/Fox.glb --clip Gallop ${gui_shot}
+                           STDERR "--clip: the model has no clip 'Gallop' \\(clips: 'Survey', 'Walk', 'Run'\\)")
+    isoskin_render_harness(gui_clip_by_action_name 0 ARGS ${gui}
+                           ${ISOSKIN_MODELS_DIR}/quaternius_smooth_male/Smooth_Male_Casual.fbx
+                           --clip Man_RunningJump --frame last --method lbs
+                           --screenshot ${render_out}/gui_clip_by_action_name.png STDOUT "wrote")
+  endif()
 endif()

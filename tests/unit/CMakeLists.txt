@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(isoskin_unit_tests
   base/params_test.cpp
   rig/animation_test.cpp
+  rig/clip_lookup_test.cpp
   rig/default_rig_test.cpp
   rig/gltf_samplers_test.cpp
   rig/gltf_preflight_test.cpp

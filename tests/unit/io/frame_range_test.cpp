@@ -25,5 +25,21 @@ TEST(FrameRange, RejectsBadTextNamingTheOption) {
   }
 }
 
+TEST(FrameRange, ParsesOneFrameOrLast) {
+  EXPECT_EQ(parseFrame("0", 60), 0);
+  EXPECT_EQ(parseFrame("17", 60), 17);
+  EXPECT_EQ(parseFrame("last", 60), 60);
+  for (const char* bad : {"", "-1", "x", "1.5", "3 ", "LAST", "99999999999"}) {
+    try {
+      parseFrame(bad, 60, "--frame");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--frame: expected a frame number >= 0 or 'last'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace isoskin

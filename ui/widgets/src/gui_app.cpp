@@ -14,6 +14,8 @@
 #include <QTimer>
 
 #include "import_limits_settings.h"
+#include "isoskin/base/error.h"
+#include "isoskin/io/frame_range.h"
 #include "isoskin/rig/import_sandbox.h"
 #include "isoskin/ui/main_window.h"
 #include "isoskin/ui/rig_document.h"
@@ -108,6 +110,37 @@ int runGui(int argc, char** argv) {
     return 1;
   }
 
+  // The options that need no model are checked before the window opens, as isoskin-cli does.
+  auto refuse = [](const std::string& message) {
+    std::fprintf(stderr, "isoskin: %s\n", message.c_str());
+    return 1;
+  };
+  if (parser.isSet(method) && !RigDocument::methods().contains(parser.value(method)))
+    return refuse("--method: '" + parser.value(method).toStdString() + "' is not one of " +
+                  RigDocument::methods().join(", ").toStdString());
+  for (const QString& name : parser.value(layers).split(',', Qt::SkipEmptyParts)) {
+    Layer l;
+    if (!parseLayer(name.toStdString(), l))
+      return refuse("--layers: unknown layer '" + name.toStdString() + "'");
+  }
+  int width = 0, height = 0;
+  {
+    const QStringList wh = parser.value(size).split('x');
+    bool okW = false, okH = false;
+    if (wh.size() == 2) {
+      width = wh[0].toInt(&okW);
+      height = wh[1].toInt(&okH);
+    }
+    if (!okW || !okH || width < 1 || height < 1 || width > 16384 || height > 16384)
+      return refuse("--size: '" + parser.value(size).toStdString() +
+                    "': expected WIDTHxHEIGHT, each from 1 to 16384");
+  }
+  try {
+    if (parser.isSet(frame)) parseFrame(parser.value(frame).toStdString(), 0);
+  } catch (const InputError& e) {
+    return refuse(e.what());
+  }
+
   ImplicitSkinningParams params;
   if (parser.isSet(paramsFile)) {
     try {
@@ -134,36 +167,51 @@ int runGui(int argc, char** argv) {
       if (parseLayer(name.toStdString(), l)) window.layerAction(l)->setChecked(true);
     }
   }
-  // The clip, frame and bone are the model's: chosen once it is in place.
-  auto chooseInModel = [&]() {
+  // The clip, frame and bone are the model's: chosen once it is in place. Returns what is
+  // wrong with them, or nothing.
+  auto chooseInModel = [&]() -> std::string {
+    const std::shared_ptr<const Rig> rig = window.document().rig();
     if (parser.isSet(clip)) {
-      const QString c = parser.value(clip);
-      const int byName = window.clips().indexOf(c);
-      window.setClip(byName >= 0 ? byName : c.toInt());
+      const std::string c = parser.value(clip).toStdString();
+      const int index = rig ? rig->findClip(c) : -1;
+      if (index < 0)
+        return "--clip: the model has " + (rig ? rig->missingClip(c) : "no clip '" + c + "'");
+      window.setClip(index);
     }
-    if (parser.isSet(frame)) window.setFrame(parser.value(frame).toInt());
+    if (parser.isSet(frame)) {
+      if (window.clips().isEmpty()) return "--frame: the model has no clip";
+      window.setFrame(parseFrame(parser.value(frame).toStdString(), window.frameCount() - 1));
+    }
     if (parser.isSet(bone)) {
       const SceneInput& in = window.sceneInput();
+      int found = -1;
       for (size_t b = 0; b < in.bones.size(); ++b)
         if (QString::fromStdString(in.bones[b].name) == parser.value(bone))
-          window.selectBone(static_cast<int>(b));
+          found = static_cast<int>(b);
+      if (found < 0)
+        return "--bone: the model has no bone '" + parser.value(bone).toStdString() + "'";
+      window.selectBone(found);
     }
+    return {};
   };
   const QStringList positional = parser.positionalArguments();
   if (!positional.isEmpty() && positional.front() != "default") {
     auto once = std::make_shared<QMetaObject::Connection>();
     *once = QObject::connect(&window, &MainWindow::modelLoaded, &app, [&, once]() {
       QObject::disconnect(*once);
-      chooseInModel();
+      const std::string wrong = chooseInModel();
+      if (wrong.empty()) return;
+      refuse(wrong);
+      app.exit(1);
     });
     window.openFile(positional.front(), parser.values(anim));
   } else {
-    chooseInModel();
+    const std::string wrong = chooseInModel();
+    if (!wrong.empty()) return refuse(wrong);
   }
 
   if (parser.isSet(shot)) {
-    const QStringList wh = parser.value(size).split('x');
-    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+    window.resize(width, height);
     const QString out = parser.value(shot);
     int rc = 1;
     bool taking = false, taken = false;

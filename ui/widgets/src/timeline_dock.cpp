@@ -20,6 +20,8 @@ TimelineDock::TimelineDock(RigDocument& document, QWidget* parent)
   auto* tl = new QHBoxLayout(time);
   clipBox_ = new QComboBox;
   clipBox_->setObjectName("clipBox");
+  // Wide enough for the whole name: "HumanArmature|Man_Clapping" cut to "HumanArm" named no clip.
+  clipBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   playButton_ = new QPushButton("Play");
   playButton_->setObjectName("playButton");
   timeline_ = new QSlider(Qt::Horizontal);

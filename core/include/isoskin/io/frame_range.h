@@ -17,6 +17,10 @@ struct FrameRange {
 /// Throws InputError naming `option` on anything else.
 FrameRange parseFrameRange(const std::string& text, const std::string& option = "--frames");
 
+/// One frame: "N" (a whole number >= 0) or "last", which gives `last` (a clip's last frame).
+/// Throws InputError naming `option` on anything else.
+int parseFrame(const std::string& text, int last, const std::string& option = "--frame");
+
 /// All frames of a clip of `seconds` at `fps`: 0 .. round(seconds * fps).
 FrameRange clipFrames(float seconds, double fps);
 

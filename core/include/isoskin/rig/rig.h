@@ -88,8 +88,13 @@ struct Rig {
   int findJoint(const std::string& name) const;
   /// Index of the node with that name, or -1.
   int findNode(const std::string& name) const;
-  /// Index of the clip named `nameOrIndex`, or with that decimal index; -1 when none.
+  /// Index of the clip named `nameOrIndex`, else with that decimal index, else the one clip
+  /// whose action name is `nameOrIndex` (what follows the last '|' of Blender's
+  /// "Armature|Action" names, as FBX and glTF exports write them); -1 when none, or when
+  /// several clips have that action name.
   int findClip(const std::string& nameOrIndex) const;
+  /// "no clip 'NAME' (clips: 'A', 'B', ...)" for a findClip that gave -1: what an error says.
+  std::string missingClip(const std::string& nameOrIndex) const;
   /// Length of the rest positions' bounding-box diagonal (model units).
   float boundingDiagonal() const;
 };
