@@ -57,7 +57,6 @@ ImplicitDeformer::ImplicitDeformer(const Rig& rig, BakedFields fields,
   representative_ = mesh->representative;
   neighbours_ = mesh->neighbours;
   binding_ = bindSkin(rig, *mesh, *field_, params_.correction);
-
   rest_.assign(mesh->positions.begin(), mesh->positions.end());
   rings_ = meanValueWeights(*mesh, rest_, binding_.normals);
   volumeGuard_ = std::make_unique<VolumeGuard>(*mesh);
@@ -351,6 +350,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
         "ImplicitDeformer::correct: one start position per vertex (tracking: and one base "
         "position per vertex, one prior contact per welded vertex)");
   const std::vector<int16_t>* priorContact = tracking ? &tracking->priorContact : nullptr;
+  ++correctionCount_;
   base_ = start;
   field_->setPose(skinning);
   const size_t n = representative_.size();

@@ -91,6 +91,7 @@ void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
   d->deformFrame(0, poseAt, out);
   int frame = frames > 1 ? 1 : 0;
   size_t iterations = 0, vertices = 0;
+  const size_t correctionsBefore = d->correctionCount();
   for (auto _ : state) {
     d->deformFrame(frame, poseAt, out);
     benchmark::DoNotOptimize(out.data());
@@ -105,6 +106,11 @@ void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
   state.counters["bones"] = static_cast<double>(d->fields().bones.size());
   state.counters["steps/vertex"] =
       vertices ? static_cast<double>(iterations) / static_cast<double>(vertices) : 0.0;
+  // Tracking corrects once per sub-step and split step: its time over stateless's is mostly this.
+  state.counters["corrections/frame"] =
+      state.iterations() ? static_cast<double>(d->correctionCount() - correctionsBefore) /
+                               static_cast<double>(state.iterations())
+                         : 0.0;
 }
 
 // The crossing pairs of a DQS-skinned frame, as the quality metrics count them (a tree built over

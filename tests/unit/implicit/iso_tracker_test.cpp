@@ -162,6 +162,19 @@ TEST(IsoTracker, LargeStepsAreSubStepped) {
   EXPECT_TRUE(sameBytes(direct.positions, byHand.positions));
 }
 
+TEST(IsoTracker, CountsOneCorrectionPerStep) {
+  // Stateless: one a pose. Tracking from the bind pose to 25 degrees: ceil(25 / 10) sub-steps.
+  ImplicitSkinningParams stateless;
+  ImplicitDeformer s(arm().rig, arm().fields, stateless);
+  std::vector<glm::vec3> out;
+  s.deform(foldAt(10), out);
+  s.deform(foldAt(20), out);
+  EXPECT_EQ(s.correctionCount(), 2u);
+  ImplicitDeformer t(arm().rig, arm().fields, tracking());
+  t.deform(foldAt(10), out);
+  EXPECT_EQ(t.correctionCount(), 3u);
+}
+
 TEST(IsoTracker, ReturnsToRestAfterTheFold) {
   const Rig& rig = arm().rig;
   const double diagonal = rig.boundingDiagonal();

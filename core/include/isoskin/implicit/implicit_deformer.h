@@ -170,6 +170,11 @@ class ImplicitDeformer : public Deformer {
   /// Per welded vertex: its own bones, rest iso value, rest excess and confidence.
   const SkinBinding& binding() const { return binding_; }
 
+  /// How many corrections (correct() calls) this deformer has made: one per stateless frame;
+  /// under tracking one per sub-step and split step (what a tracked frame costs against a
+  /// stateless one, isoskin_bench's corrections/frame).
+  size_t correctionCount() const { return correctionCount_; }
+
   const ImplicitSkinningParams& params() const { return params_; }
   const BakedFields& fields() const { return *fields_; }
   /// The global field, posed at the last frame (per-joint operators can be changed on it).
@@ -203,6 +208,7 @@ class ImplicitDeformer : public Deformer {
   std::vector<glm::dvec3> positions_, scratch_;           // per welded vertex
   std::vector<int16_t> contacts_;                         // per welded vertex, last frame
   std::unique_ptr<IsoTracker> tracker_;                   // correction.mode = tracking
+  size_t correctionCount_ = 0;
 };
 
 }  // namespace isoskin
