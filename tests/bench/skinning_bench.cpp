@@ -69,8 +69,9 @@ void runDeltaMush(benchmark::State& state, const Rig& rig) {
 }
 
 // The implicit deformer: the same playback, base skinning included; in tracking mode each frame
-// follows the previous one (Deformer::deformFrame); after the last frame the clip starts over
-// from the cached state of frame 0.
+// follows the previous one (Deformer::deformFrame); after the last frame the clip goes on at
+// frame 1, from the cached state of frame 0 (frame 0 itself would be tracked from the bind pose
+// again, in sub-steps: a jump's cost).
 void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
   static std::map<std::pair<const Rig*, CorrectionMode>, std::unique_ptr<ImplicitDeformer>>
       deformers;
@@ -100,7 +101,7 @@ void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
       iterations += c.iterations;
     vertices += out.size();
     state.ResumeTiming();
-    frame = frame + 1 < frames ? frame + 1 : 0;
+    frame = frame + 1 < frames ? frame + 1 : std::min(1, frames - 1);
   }
   state.counters["vertices"] = static_cast<double>(rig.vertexCount());
   state.counters["bones"] = static_cast<double>(d->fields().bones.size());
