@@ -222,6 +222,15 @@ void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<g
   // States of another sequence are of no use any more.
   for (auto it = cache_.begin(); it != cache_.end() && it->first <= frame;)
     it = it->second.key != keys[static_cast<size_t>(it->first)] ? cache_.erase(it) : std::next(it);
+  const auto hit = cache_.find(frame);
+  if (hit != cache_.end()) {
+    deformer_.corrections_ = hit->second.corrections;
+    deformer_.base_ = hit->second.base;
+    deformer_.contacts_ = hit->second.lastContacts;
+    keepLast(frame);
+    out = hit->second.state.shown;
+    return;
+  }
   // Resume strictly before `frame`, so the deformer's records are this frame's.
   TrackingState state;
   int done = -1;
@@ -237,12 +246,17 @@ void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<g
     progress.wasInterrupted(100 * (f - done - 1) / (frame - done));
     track(state, poses[static_cast<size_t>(f)], progress);
     if (f % kCheckpointEvery == 0 || f == frame)
-      cache_[f] = Cached{keys[static_cast<size_t>(f)], state};
+      cache_[f] = Cached{keys[static_cast<size_t>(f)], state, deformer_.corrections_,
+                         deformer_.base_, deformer_.contacts_};
   }
+  keepLast(frame);
+  out = state.shown;
+}
+
+void IsoTracker::keepLast(int frame) {
   if (lastFrame_ >= 0 && lastFrame_ != frame && lastFrame_ % kCheckpointEvery != 0)
     cache_.erase(lastFrame_);
   lastFrame_ = frame;
-  out = state.shown;
 }
 
 }  // namespace isoskin

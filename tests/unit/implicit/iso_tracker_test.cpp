@@ -79,6 +79,43 @@ TEST(IsoTracker, AFrameIsTheSameAloneAsInItsSequence) {
   EXPECT_FALSE(sameBytes(s, sequence[24]));
 }
 
+TEST(IsoTracker, ACachedFrameAskedAgainComesBackWithItsRecords) {
+  // Frame 0 (a checkpoint) after the clip's later frames, as a looped playback asks for it:
+  // the bytes and the records of frame 0 tracked first, and no correction made.
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  std::vector<glm::vec3> first, later, again;
+  d.deformFrame(0, foldAt, first);
+  const std::vector<Correction> records = d.lastCorrections();
+  const std::vector<glm::vec3> base = d.lastBase();
+  const std::vector<int16_t> contacts = d.lastContacts();
+  for (int f = 1; f <= 20; ++f)
+    d.deformFrame(f, foldAt, later);
+  ASSERT_FALSE(sameBytes(d.lastBase(), base));
+  const size_t made = d.correctionCount();
+  // The last frame asked (20, no checkpoint) is kept too.
+  d.deformFrame(20, foldAt, again);
+  EXPECT_EQ(d.correctionCount(), made);
+  EXPECT_TRUE(sameBytes(again, later));
+  d.deformFrame(0, foldAt, again);
+  EXPECT_EQ(d.correctionCount(), made);
+  EXPECT_TRUE(sameBytes(again, first));
+  EXPECT_TRUE(sameBytes(d.lastBase(), base));
+  EXPECT_EQ(d.lastContacts(), contacts);
+  ASSERT_EQ(d.lastCorrections().size(), records.size());
+  for (size_t v = 0; v < records.size(); ++v) {
+    const Correction& a = d.lastCorrections()[v];
+    const Correction& b = records[v];
+    ASSERT_TRUE(a.displacement == b.displacement && a.iterations == b.iterations &&
+                a.stop == b.stop && a.residual == b.residual && a.confidence == b.confidence &&
+                a.contactBone == b.contactBone && a.guarded == b.guarded &&
+                a.unfolded == b.unfolded && a.repaired == b.repaired && a.pushed == b.pushed)
+        << v;
+  }
+  // Frame 19 is tracked, from frame 16's checkpoint.
+  d.deformFrame(19, foldAt, again);
+  EXPECT_GT(d.correctionCount(), made);
+}
+
 TEST(IsoTracker, AChangedSequenceMissesTheCache) {
   ImplicitDeformer d(arm().rig, arm().fields, tracking());
   std::vector<glm::vec3> folded, held;

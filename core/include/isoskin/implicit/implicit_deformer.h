@@ -182,8 +182,9 @@ class ImplicitDeformer : public Deformer {
   const OneRingWeights& ringWeights() const { return rings_; }
 
  private:
-  struct Threads;  // per-thread evaluators
-  struct State;    // per welded vertex, per frame
+  friend class IsoTracker;  // keeps a cached frame's records and puts them back
+  struct Threads;           // per-thread evaluators
+  struct State;             // per welded vertex, per frame
 
   void march(std::vector<State>& state, int round, const std::vector<int16_t>* priorContact);
   void relax(std::vector<State>& state);

@@ -31,6 +31,7 @@
 #include <glm/glm.hpp>
 
 #include "isoskin/base/progress.h"
+#include "isoskin/implicit/correction.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
@@ -72,6 +73,7 @@ class IsoTracker {
   /// below 0: from the bind pose straight to it), resuming from the cache. `progress` gets the
   /// percentage of the frames to track; a stop it asks for throws Cancelled between sub-steps,
   /// and the states cached on the way stay (a later call of the same sequence resumes there).
+  /// A cached frame asked again is given back with its records, tracking nothing.
   void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
                    Progress& progress = noProgress());
   /// Number of cached states (for tests).
@@ -81,6 +83,12 @@ class IsoTracker {
   struct Cached {
     uint64_t key = 0;  // hash of the poses of frames 0 .. frame
     TrackingState state;
+    // The deformer's records of that frame (lastCorrections, lastBase, lastContacts): the frame
+    // asked again is given back as it was, with nothing tracked (a looped clip's frame 0 would
+    // otherwise be tracked from the bind pose again).
+    std::vector<Correction> corrections;
+    std::vector<glm::vec3> base;
+    std::vector<int16_t> lastContacts;
   };
   /// One sub-step: correct at `pose` from `state` carried there; when the carried start has
   /// pairs of crossing triangles each with a corner that was in contact with the other's home
@@ -91,6 +99,8 @@ class IsoTracker {
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
+  /// Keeps `frame` in the cache besides the checkpoints, in place of the one kept before.
+  void keepLast(int frame);
 
   const Rig& rig_;
   ImplicitDeformer& deformer_;
