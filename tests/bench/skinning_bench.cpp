@@ -70,8 +70,8 @@ void runDeltaMush(benchmark::State& state, const Rig& rig) {
 
 // The implicit deformer: the same playback, base skinning included; in tracking mode each frame
 // follows the previous one (Deformer::deformFrame); after the last frame the clip goes on at
-// frame 1, from the cached state of frame 0 (frame 0 itself would be tracked from the bind pose
-// again, in sub-steps: a jump's cost).
+// frame 1, tracked from the cached state of frame 0 (frame 0 itself comes back from the cache
+// without a correction, which would time nothing).
 void runImplicit(benchmark::State& state, const Rig& rig, CorrectionMode mode) {
   static std::map<std::pair<const Rig*, CorrectionMode>, std::unique_ptr<ImplicitDeformer>>
       deformers;
