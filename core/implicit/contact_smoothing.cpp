@@ -8,8 +8,7 @@
 
 namespace isoskin {
 
-void ImplicitDeformer::smoothContacts(std::vector<State>& state,
-                                      const std::vector<int16_t>* priorContact) {
+void ImplicitDeformer::smoothContacts(std::vector<State>& state, const TrackingStep* trackingStep) {
   const CorrectionParams& c = params_.correction;
   const OneRingWeights& rw = rings_;
   const size_t n = state.size();
@@ -55,7 +54,7 @@ void ImplicitDeformer::smoothContacts(std::vector<State>& state,
     s.cached = false;
     if (s.stop == StopReason::Converged) s.active = true;
   }
-  march(state, c.rounds - 1, priorContact);
+  march(state, c.rounds - 1, trackingStep);
 }
 
 }  // namespace isoskin

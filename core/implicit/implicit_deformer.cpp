@@ -94,12 +94,13 @@ void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
 }
 
 void ImplicitDeformer::march(std::vector<State>& state, int round,
-                             const std::vector<int16_t>* priorContact) {
+                             const TrackingStep* trackingStep) {
   const CorrectionParams& c = params_.correction;
   const double cosContact = std::cos(glm::radians(c.contactDegrees));
   const double cosOppose = std::cos(glm::radians(c.penetrationDegrees));
   const bool lastRound = round + 1 == c.rounds;
-  const bool tracking = priorContact != nullptr;
+  const bool tracking = trackingStep != nullptr;
+  const std::vector<float>* share = tracking ? trackingStep->share : nullptr;
   forEachWelded(state.size(), threads_->local, [&](size_t w, Threads::Local& local) {
     State& s = state[w];
     if (!s.active) return;
@@ -146,12 +147,13 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
         otherBone = atX.bone;
       }
       if (home < 0 || otherBone < 0 || otherBone == home) return false;
-      // The surface an obstacle's contact holds the vertex to: where the obstacle exceeds the
-      // home field by as much as it may before contact starts, so the onset moves nothing.
-      // (Onto f_other = f_home, the onset jumped: a mannequin's thigh vertex under the calf's
-      // field, already 0.1 above the thigh's at rest, went 5 edge lengths in one frame.)
+      // The surface a contact holds the vertex to: where the other field exceeds the home one by
+      // as much as it may before contact starts, so the onset moves nothing (onto f_other =
+      // f_home, a mannequin's thigh vertex jumped 5 edge lengths; at the bind pose, tracking
+      // moved the Fox's skin by 0.9% of the diagonal).
       const int ownIndex = ownBoneIndex(binding_, w, static_cast<uint16_t>(otherBone));
-      const double target = ownIndex >= 0 ? 0.0 : obstacleLimit;
+      const double target =
+          ownIndex < 0 ? obstacleLimit : creaseAllowance(binding_, w, ownIndex, c.epsilon, share);
       // Tracking: skin the home bone clearly owned at rest keeps to its side at any angle.
       const bool side = tracking && ownIndex >= 0 &&
                         binding_.lead[w][static_cast<size_t>(ownIndex)] > params_.tracking.sideLead;
@@ -171,7 +173,7 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
       return true;
     };
     // Tracking: a vertex in contact the frame before keeps to its own side of that surface.
-    const int prior = tracking && round == 0 ? (*priorContact)[w] : -1;
+    const int prior = tracking && round == 0 ? trackingStep->priorContact[w] : -1;
     bool stopped = false;
     for (int step = 0; step < c.stepsPerRound; ++step) {
       const double r = iso - at.value;
@@ -345,11 +347,11 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   const CorrectionParams& c = params_.correction;
   if (start.size() != rig_.vertexCount() ||
       (tracking && (tracking->skinned.size() != start.size() ||
-                    tracking->priorContact.size() != representative_.size())))
+                    tracking->priorContact.size() != representative_.size() ||
+                    (tracking->share && tracking->share->size() != representative_.size()))))
     throw std::invalid_argument(
         "ImplicitDeformer::correct: one start position per vertex (tracking: and one base "
-        "position per vertex, one prior contact per welded vertex)");
-  const std::vector<int16_t>* priorContact = tracking ? &tracking->priorContact : nullptr;
+        "position per vertex, one prior contact and share per welded vertex)");
   ++correctionCount_;
   base_ = start;
   field_->setPose(skinning);
@@ -370,10 +372,10 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     }
   }
   for (int round = 0; round < c.rounds; ++round) {
-    march(state, round, priorContact);
+    march(state, round, tracking);
     if (round + 1 < c.rounds && c.relaxation) relax(state);
   }
-  smoothContacts(state, priorContact);
+  smoothContacts(state, tracking);
   std::vector<glm::dvec3> base(n);
   std::vector<bool> held(n);
   for (size_t w = 0; w < n; ++w) {
@@ -381,10 +383,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     held[w] = state[w].stop == StopReason::Contact;
   }
   const std::vector<glm::dvec3> marched = positions_;
-  // The confidence scales the whole correction, from this pose's base skinning: scaled from a
-  // tracked start, which is already corrected, it compounds frame after frame, and skin the
-  // fields explain by a quarter ends fully corrected (a robot's forearm edges at 3 times their
-  // rest length after 20 frames of Robot_Punch).
+  // The confidence scales the whole correction, from this pose's base skinning: from a tracked
+  // start, already corrected, it compounded frame after frame (a robot's forearm edges at 3
+  // times their rest length after 20 frames of Robot_Punch).
   std::vector<glm::dvec3> skinnedBase;
   if (tracking) {
     skinnedBase.resize(n);
@@ -405,16 +406,14 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     if (!tracking) unbulged = positions_;
     volumeGuard_->bulge(skinnedOrBase, held, c.volumeBulgeRings, positions_);
   }
-  // No stage after the march stretches an edge far past the base skinning's worst: a spike.
-  // (This pose's base skinning in tracking: the tracked start's worst edge grew with what it
-  // carried, and the limit with it; the male's belly, sitting, reached 1.52.)
+  // No stage after the march stretches an edge far past the base skinning's worst: a spike
+  // (this pose's in tracking: the start's worst edge grew with what it carried; sitting, 1.52).
   const double stretchLimit = c.intersectionGuard || c.foldRelaxation
                                   ? c.maxStretch * intersectionGuard_->edges().worst(skinnedOrBase)
                                   : 0.0;
   // Tracking never takes back a vertex held at an own bone's crease: its start was carried
-  // through the crease (the contact surface turns at half the rate of the limb), so taken back
-  // it went into the other limb, and the crossings that made spread over the fold (the arm at
-  // 137.5 degrees: 0 pairs the frame before, 289 then).
+  // through the crease (whose surface turns at half the limb's rate), so taken back it went into
+  // the other limb (the arm at 137.5 degrees: 0 pairs the frame before, 289 then).
   std::vector<glm::dvec3> pinned;
   if (tracking && c.intersectionGuard) {
     pinned = base;

@@ -185,7 +185,7 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
     step(state, pose, splits - 1);
     return;
   }
-  const TrackingStep tracking{state.contacts, skinned, &state.positions};
+  const TrackingStep tracking{state.contacts, skinned, &state.positions, &tracked};
   deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;

@@ -14,6 +14,7 @@
 #include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/quality/quality_metrics.h"
 #include "isoskin/rig/pose.h"
+#include "isoskin/rig/pose_interpolation.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/rig/rig_import.h"
 #include "isoskin/skinning/skinning.h"
@@ -205,6 +206,45 @@ TEST(ImplicitOnModelsCrossingPush, PartsTheLipsTheJawClosesIntoEachOther) {
               newIntersectingPairs(rest, state.shown).size());
   EXPECT_EQ(newIntersectingPairs(rest, state.shown).size(), 0u);
   EXPECT_GE(carried, 10u);
+}
+
+// Return to rest (issue: history-dependent tracking): past a joint a bone's field often exceeds
+// its neighbour's at rest, and tracking took that for contact at the bind pose (the Fox's skin
+// moved by 0.9% of the diagonal, the horse's by 0.4%). Tracked to the bind pose, and tracked
+// through a clip and back, every vertex is within 1e-4 of the diagonal of its rest position.
+TEST(TrackingOnModels, TheBindPoseIsAFixedPointAndAClipReturnsToRest) {
+  ISOSKIN_REQUIRE_MODELS();
+  for (const ModelClip& c :
+       {ModelClip{"fox", "fox/Fox.glb", "Run"},
+        ModelClip{"horse", "mesh2motion_horse/horse-animations.glb", "lay_to_idle"}}) {
+    ImportReport report;
+    const Rig rig = importRig(test::modelPath(c.path), report);
+    const AnimationClip& clip = rig.clips[static_cast<size_t>(rig.findClip(c.clip))];
+    ImplicitSkinningParams params;
+    params.correction.mode = CorrectionMode::Tracking;
+    ImplicitDeformer deformer(rig, fitAndBakeFields(rig, params), params);
+    IsoTracker tracker(rig, deformer);
+    const double diagonal = rig.boundingDiagonal();
+    auto farthest = [&](const std::vector<glm::vec3>& p) {
+      double worst = 0.0;
+      for (size_t v = 0; v < p.size(); ++v)
+        worst = std::max(worst, double(glm::distance(p[v], rig.restPositions[v])));
+      return worst / diagonal;
+    };
+    TrackingState state = tracker.bindState();
+    tracker.track(state, bindPose(rig));
+    const double atBind = farthest(state.shown);
+    for (int f = 0; f / 30.0 <= clip.duration + 1e-6; ++f)
+      tracker.track(state, clipPose(rig, clip, float(f / 30.0)));
+    tracker.track(state, bindPose(rig));
+    const double back = farthest(state.shown);
+    std::printf(
+        "%s: at the bind pose, farthest vertex %.3g of the diagonal from rest; after %s "
+        "and back, %.3g\n",
+        c.name, atBind, c.clip, back);
+    EXPECT_LT(atBind, 1e-4) << c.name;
+    EXPECT_LT(back, 1e-4) << c.name;
+  }
 }
 
 }  // namespace

@@ -122,6 +122,9 @@ struct TrackingStep {
   /// step carries (pushed skin carried on crossed at the next step: a knee bent to 172 degrees,
   /// 2 pairs the frame after unpushed, 19 with the push carried; core/implicit/README.md).
   std::vector<glm::vec3>* carried = nullptr;
+  /// Per welded vertex, when given: the share of the tracked start (tracking.rest_blend_degrees,
+  /// 0 at the bind pose), which scales what a crease allows (skin_binding.h creaseAllowance).
+  const std::vector<float>* share = nullptr;
 };
 
 class ImplicitDeformer : public Deformer {
@@ -186,10 +189,10 @@ class ImplicitDeformer : public Deformer {
   struct Threads;           // per-thread evaluators
   struct State;             // per welded vertex, per frame
 
-  void march(std::vector<State>& state, int round, const std::vector<int16_t>* priorContact);
+  void march(std::vector<State>& state, int round, const TrackingStep* trackingStep);
   void relax(std::vector<State>& state);
-  /// `priorContact` as in correct(): given in tracking mode.
-  void smoothContacts(std::vector<State>& state, const std::vector<int16_t>* priorContact);
+  /// `trackingStep` as correct()'s `tracking`: given in tracking mode.
+  void smoothContacts(std::vector<State>& state, const TrackingStep* trackingStep);
 
   const Rig& rig_;
   ImplicitSkinningParams params_;

@@ -15,7 +15,8 @@
 //
 // Rest excess: how far the obstacles' largest field exceeds that iso value at rest (0 for most
 // vertices). Contact is judged against it, so the bind pose is a fixed point even where fields
-// overlap at rest.
+// overlap at rest. Past a joint an own bone's field often exceeds the home bone's at rest too;
+// in tracking the crease between them is judged against that (creaseAllowance).
 //
 // Confidence in [0, 1]: how well the own fields explain the skin at rest, from the distance of
 // the rest iso value to 1/2 (where t_r is steep and the iso-surface follows the skin) and from
@@ -27,6 +28,7 @@
 // Frames: rest positions in the model rest frame; all indices are welded vertex ids
 // (Rig::welding) and bone indices of BakedFields::bones.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -77,6 +79,20 @@ inline int ownBoneIndex(const SkinBinding& binding, size_t vertex, uint16_t bone
 /// Whether bone `bone` is one of `binding.bones[vertex]`.
 inline bool ownsBone(const SkinBinding& binding, size_t vertex, uint16_t bone) {
   return ownBoneIndex(binding, vertex, bone) >= 0;
+}
+
+/// How far the field of own bone `binding.bones[vertex][i]` may exceed the home bone's before
+/// the vertex is in contact at their crease (field units). Tracking (`share` given: per welded
+/// vertex, the share of the tracked start, 0 at the bind pose; iso_tracker.h) allows what it
+/// exceeded it by at rest plus `tolerance` (the lead is a float, and the bind pose skins to the
+/// rest shape only to rounding), times 1 - share, so the bind pose is a fixed point and a
+/// turned joint's two sides meet on the one surface where the fields are equal. Without
+/// `share`, 0: stateless, a vertex on its rest iso value has converged before contact is tested.
+inline double creaseAllowance(const SkinBinding& binding, size_t vertex, int i, double tolerance,
+                              const std::vector<float>* share) {
+  if (share == nullptr) return 0.0;
+  const double lead = binding.lead[vertex][static_cast<size_t>(i)];
+  return (1.0 - (*share)[vertex]) * std::max(0.0, tolerance - lead);
 }
 
 }  // namespace isoskin
