@@ -212,7 +212,9 @@ struct TrackingParams {
   /// Return to rest: a vertex whose own bones have turned by theta relative to each other
   /// since the bind pose starts from smoothstep(0, rest_blend_degrees, theta) of the tracked
   /// start plus the rest of the stateless (base skinning) start, so at the bind pose the skin
-  /// is its rest shape whatever came before. 0 tracks at every angle.
+  /// is its rest shape whatever came before; the same share fades what a crease allows before
+  /// it holds a vertex (skin_binding.h creaseAllowance), so that shape is a fixed point. 0
+  /// tracks at every angle.
   double restBlendDegrees = 30.0;
   /// Sides of a contact: where a vertex's home bone's field exceeded another own bone's by
   /// more than this at rest (field units), the vertex stays on its side of the surface where
