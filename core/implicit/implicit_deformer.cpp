@@ -353,12 +353,11 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
         "ImplicitDeformer::correct: one start position per vertex (tracking: and one base "
         "position per vertex, one prior contact and share per welded vertex)");
   ++correctionCount_;
-  base_ = start;
   field_->setPose(skinning);
   const size_t n = representative_.size();
   positions_.resize(n);
   for (size_t w = 0; w < n; ++w)
-    positions_[w] = glm::dvec3(base_[representative_[w]]);
+    positions_[w] = glm::dvec3(start[representative_[w]]);
 
   std::vector<State> state(n);
   // Skin without fields keeps its base position, and so does skin the fields do not explain.
@@ -379,7 +378,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   std::vector<glm::dvec3> base(n);
   std::vector<bool> held(n);
   for (size_t w = 0; w < n; ++w) {
-    base[w] = glm::dvec3(base_[representative_[w]]);
+    base[w] = glm::dvec3(start[representative_[w]]);
     held[w] = state[w].stop == StopReason::Contact;
   }
   const std::vector<glm::dvec3> marched = positions_;
@@ -446,7 +445,8 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
                 positions_, guarded, repaired);
   std::vector<TrianglePair> crossing;  // what crosses after the fold relaxation, for the push
-  const bool push = c.intersectionGuard && c.crossingPushRounds > 0;
+  const bool shown = !tracking || tracking->shown;
+  const bool push = shown && c.intersectionGuard && c.crossingPushRounds > 0;
   if (c.foldRelaxation)
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded, push ? &crossing : nullptr);
@@ -458,6 +458,10 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (push)
     pushCrossingsApart(rest_, binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
                        positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
+  contacts_.resize(n);
+  for (size_t w = 0; w < n; ++w)
+    contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);
+  if (!shown) return;
   for (size_t w = 0; w < n; ++w)
     if (positions_[w] != marched[w]) state[w].cached = false;
 
@@ -469,12 +473,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     s.cached = true;
   });
 
-  contacts_.resize(n);
-  for (size_t w = 0; w < n; ++w)
-    contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);
   // The records are the correction of the base skinning, in either mode: what a tracked frame
   // makes of DQS, not of its start (an internal of the path).
-  if (tracking) base_ = tracking->skinned;
+  base_ = tracking ? tracking->skinned : start;
   out.resize(rig_.vertexCount());
   corrections_.resize(rig_.vertexCount());
   for (size_t v = 0; v < out.size(); ++v) {

@@ -35,6 +35,19 @@ uint64_t hashPose(uint64_t h, const Pose& pose) {
 
 constexpr uint64_t kHashSeed = 14695981039346656037ull;
 
+/// Whether the poses' local transforms are the same bytes (what hashPose reads).
+bool samePose(const Pose& a, const Pose& b) {
+  if (a.local.size() != b.local.size()) return false;
+  for (size_t i = 0; i < a.local.size(); ++i) {
+    const Transform &s = a.local[i], &t = b.local[i];
+    if (std::memcmp(&s.translation, &t.translation, sizeof s.translation) != 0 ||
+        std::memcmp(&s.rotation, &t.rotation, sizeof s.rotation) != 0 ||
+        std::memcmp(&s.scale, &t.scale, sizeof s.scale) != 0)
+      return false;
+  }
+  return true;
+}
+
 /// Angle (radians) of the rotation between two unit quaternions.
 double angleBetween(const glm::quat& a, const glm::quat& b) {
   const double d = std::min(1.0, std::abs(static_cast<double>(glm::dot(a, b))));
@@ -119,13 +132,22 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                             deformer_.params().tracking.splitShare * static_cast<double>(inContact);
 }
 
-void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
+void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool shown) {
   const ImplicitSkinningParams& params = deformer_.params();
-  const std::vector<glm::mat4> before = skinningMatrices(rig_, state.pose);
-  const std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
+  // Along a clip, the pose this step starts from is the last step's end: its transforms are kept
+  // (one of the two skinnings a step makes besides the correction's).
+  std::vector<glm::mat4> before;
   std::vector<BlendedTransform> from, to;
-  dqsTransforms(rig_, before, from);
+  if (!lastFrom_.empty() && samePose(lastPose_, state.pose)) {
+    before.swap(lastBefore_);
+    from.swap(lastFrom_);
+  } else {
+    before = skinningMatrices(rig_, state.pose);
+    dqsTransforms(rig_, before, from);
+  }
+  std::vector<glm::mat4> after = skinningMatrices(rig_, pose);
   dqsTransforms(rig_, after, to);
+  lastFrom_.clear();
   // This pose's base skinning: the stateless start, and what the correction refers to.
   std::vector<glm::vec3> skinned(rig_.vertexCount());
   if (params.correction.base == BaseMethod::Lbs)
@@ -181,17 +203,24 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits) {
   // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
   if (splits > 0 && crossings_ && carryCrosses(state, start, skinned)) {
     const Pose half = interpolatePose(state.pose, pose, 0.5);
-    step(state, half, splits - 1);
-    step(state, pose, splits - 1);
+    step(state, half, splits - 1, false);
+    step(state, pose, splits - 1, shown);
     return;
   }
-  const TrackingStep tracking{state.contacts, skinned, &state.positions, &tracked};
+  const TrackingStep tracking{state.contacts, skinned, &state.positions, &tracked, shown};
   deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;
+  lastPose_ = pose;
+  lastBefore_.swap(after);
+  lastFrom_.swap(to);
 }
 
 void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progress) {
+  trackTo(state, pose, progress, true);
+}
+
+void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown) {
   const double turn = largestTurnDegrees(state.pose, pose);
   const int steps =
       std::max(1, static_cast<int>(std::ceil(turn / deformer_.params().tracking.maxStepDegrees)));
@@ -199,7 +228,7 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
-         deformer_.params().tracking.maxSplits);
+         deformer_.params().tracking.maxSplits, shown && i == steps);
   }
 }
 
@@ -244,8 +273,9 @@ void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<g
   }
   for (int f = done + 1; f <= frame; ++f) {
     progress.wasInterrupted(100 * (f - done - 1) / (frame - done));
-    track(state, poses[static_cast<size_t>(f)], progress);
-    if (f % kCheckpointEvery == 0 || f == frame)
+    const bool kept = f % kCheckpointEvery == 0 || f == frame;
+    trackTo(state, poses[static_cast<size_t>(f)], progress, kept);
+    if (kept)
       cache_[f] = Cached{keys[static_cast<size_t>(f)], state, deformer_.corrections_,
                          deformer_.base_, deformer_.contacts_};
   }

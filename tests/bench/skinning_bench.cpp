@@ -138,17 +138,20 @@ void runCrossings(benchmark::State& state, const Rig& rig) {
                          : 0.0;
 }
 
+// Whole passes over frames 1 .. the clip's last, at least 100 frames: every run times the same
+// frames, so tracking's sub-steps per frame, and its ratio to stateless, do not depend on where
+// the run stopped (by time, the male's ratio went from 1.50 to 1.61 with the frames timed).
 void registerImplicit(const std::string& name, const Rig* rig) {
-  benchmark::RegisterBenchmark(
-      ("implicit/" + name).c_str(),
-      [rig](benchmark::State& s) { runImplicit(s, *rig, CorrectionMode::Stateless); })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
-  benchmark::RegisterBenchmark(
-      ("implicit-tracking/" + name).c_str(),
-      [rig](benchmark::State& s) { runImplicit(s, *rig, CorrectionMode::Tracking); })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+  const AnimationClip* clip = rig->clips.empty() ? nullptr : &rig->clips.front();
+  const int pass = clip ? std::max(1, static_cast<int>(clip->duration * 30.0f) - 1) : 1;
+  const benchmark::IterationCount frames = pass * ((100 + pass - 1) / pass);
+  for (const CorrectionMode mode : {CorrectionMode::Stateless, CorrectionMode::Tracking})
+    benchmark::RegisterBenchmark(
+        ((mode == CorrectionMode::Tracking ? "implicit-tracking/" : "implicit/") + name).c_str(),
+        [rig, mode](benchmark::State& s) { runImplicit(s, *rig, mode); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(frames);
 }
 
 struct Model {

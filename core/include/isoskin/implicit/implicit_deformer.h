@@ -125,6 +125,11 @@ struct TrackingStep {
   /// Per welded vertex, when given: the share of the tracked start (tracking.rest_blend_degrees,
   /// 0 at the bind pose), which scales what a crease allows (skin_binding.h creaseAllowance).
   const std::vector<float>* share = nullptr;
+  /// False for a step whose skin is not shown (a sub-step on the way to the pose asked for):
+  /// the stages that only make the skin shown (the crossing push, the final residuals and the
+  /// records) are skipped: `out`, lastCorrections and lastBase keep what they held, and what is
+  /// carried and lastContacts are the same bytes as a shown step's.
+  bool shown = true;
 };
 
 class ImplicitDeformer : public Deformer {

@@ -35,6 +35,7 @@
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig.h"
 #include "isoskin/skinning/deformer.h"
+#include "isoskin/skinning/skinning.h"
 
 namespace isoskin {
 
@@ -63,7 +64,7 @@ class IsoTracker {
   TrackingState bindState() const;
   /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees. Throws
   /// Cancelled when `progress` asks for a stop before a sub-step (`state` is then the last
-  /// sub-step's, a valid state of another pose).
+  /// sub-step's, a valid start for another pose, its `shown` an earlier pose's).
   void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
 
   /// `pose` tracked from the bind state (no cache: a posing slider gets the same skin however
@@ -95,10 +96,15 @@ class IsoTracker {
   /// bone, crossing neither in `state` nor in this pose's base skinning, over at least
   /// tracking.split_share of the triangles in contact, and `splits` > 0: two half steps
   /// instead, each with splits - 1.
-  void step(TrackingState& state, const Pose& pose, int splits);
+  /// `shown` false: the skin shown, TrackingState::shown, and the deformer's records are not
+  /// made (TrackingStep::shown), for a step nobody sees.
+  void step(TrackingState& state, const Pose& pose, int splits, bool shown);
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
+  /// track, making the skin shown only when `shown` (then `state.shown` is the pose's; else it
+  /// keeps an earlier step's, and only `positions` and `contacts` move on).
+  void trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown);
   /// Keeps `frame` in the cache besides the checkpoints, in place of the one kept before.
   void keepLast(int frame);
 
@@ -109,6 +115,10 @@ class IsoTracker {
   std::shared_ptr<const RestMesh> mesh_;
   std::unique_ptr<NewCrossings> crossings_;  // only with tracking.max_splits > 0
   std::map<int, Cached> cache_;
+  // The last step's pose, its skinning matrices and DQS transforms (empty when not kept).
+  Pose lastPose_;
+  std::vector<glm::mat4> lastBefore_;
+  std::vector<BlendedTransform> lastFrom_;
   int lastFrame_ = -1;  // the cached frame kept besides the checkpoints
 };
 
