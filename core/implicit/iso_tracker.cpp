@@ -48,10 +48,9 @@ bool samePose(const Pose& a, const Pose& b) {
   return true;
 }
 
-/// Angle (radians) of the rotation between two unit quaternions.
-double angleBetween(const glm::quat& a, const glm::quat& b) {
-  const double d = std::min(1.0, std::abs(static_cast<double>(glm::dot(a, b))));
-  return 2.0 * std::acos(d);
+/// Cosine of half the angle of the rotation between two unit quaternions, in [0, 1].
+double cosineBetween(const glm::quat& a, const glm::quat& b) {
+  return std::min(1.0, std::abs(static_cast<double>(glm::dot(a, b))));
 }
 
 }  // namespace
@@ -88,13 +87,14 @@ TrackingState IsoTracker::bindState() const {
 bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                               const std::vector<glm::vec3>& skinned) {
   const std::vector<uint32_t>& file = mesh_->representative;
-  std::vector<bool> tested(mesh_->triangles.size());
-  size_t inContact = 0;
-  for (size_t t = 0; t < tested.size(); ++t) {
+  // Both triangles of a pair that counts have a corner in contact (pressedInto below).
+  std::vector<uint32_t> tested;
+  for (uint32_t t = 0; t < mesh_->triangles.size(); ++t) {
     const glm::uvec3& c = mesh_->triangles[t];
-    tested[t] = state.contacts[c.x] >= 0 || state.contacts[c.y] >= 0 || state.contacts[c.z] >= 0;
-    inContact += tested[t];
+    if (state.contacts[c.x] >= 0 || state.contacts[c.y] >= 0 || state.contacts[c.z] >= 0)
+      tested.push_back(t);
   }
+  const size_t inContact = tested.size();
   if (inContact == 0) return false;
   std::vector<glm::vec3> now(file.size());
   for (size_t w = 0; w < file.size(); ++w)
@@ -114,9 +114,9 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
         if (state.contacts[a[i]] >= 0 && state.contacts[a[i]] == home[b[k]]) return true;
     return false;
   };
-  std::vector<bool> crossing(tested.size());
+  std::vector<bool> crossing(mesh_->triangles.size());
   size_t crossed = 0;
-  for (const TrianglePair& p : crossings_->find(now, tested)) {
+  for (const TrianglePair& p : crossings_->findAmong(now, tested)) {
     const glm::uvec3& a = mesh_->triangles[p.first];
     const glm::uvec3& b = mesh_->triangles[p.second];
     if (!pressedInto(a, b) || !pressedInto(b, a) || crossesAt(state.positions, a, b) ||
@@ -166,12 +166,13 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool s
   if (full > 0.0)
     for (size_t w = 0; w < ownJoints_.size(); ++w) {
       const std::vector<int>& joints = ownJoints_[w];
-      double theta = 0.0;
+      // The largest angle is that of the smallest |dot|: one acos per vertex.
+      double cosine = 1.0;
       for (size_t a = 0; a < joints.size(); ++a)
         for (size_t b = a + 1; b < joints.size(); ++b)
-          theta = std::max(theta, angleBetween(rotation[static_cast<size_t>(joints[a])],
-                                               rotation[static_cast<size_t>(joints[b])]));
-      const double t = std::min(1.0, theta / full);
+          cosine = std::min(cosine, cosineBetween(rotation[static_cast<size_t>(joints[a])],
+                                                  rotation[static_cast<size_t>(joints[b])]));
+      const double t = std::min(1.0, 2.0 * std::acos(cosine) / full);
       tracked[w] = static_cast<float>(t * t * (3.0 - 2.0 * t));
     }
 

@@ -23,6 +23,19 @@ std::vector<TrianglePair> NewCrossings::find(const std::vector<glm::vec3>& now,
   return pairs;
 }
 
+std::vector<TrianglePair> NewCrossings::findAmong(const std::vector<glm::vec3>& now,
+                                                  const std::vector<uint32_t>& among) const {
+  std::vector<glm::uvec3> triangles(among.size());
+  for (size_t i = 0; i < among.size(); ++i)
+    triangles[i] = triangles_[among[i]];
+  std::vector<TrianglePair> pairs;
+  for (const TrianglePair& p : intersectingTrianglePairs(now, triangles, triangles)) {
+    const TrianglePair q{among[p.first], among[p.second]};
+    if (!std::binary_search(restPairs_.begin(), restPairs_.end(), q)) pairs.push_back(q);
+  }
+  return pairs;
+}
+
 std::vector<TrianglePair> NewCrossings::stillCrossing(const std::vector<TrianglePair>& pairs,
                                                       const std::vector<glm::dvec3>& before,
                                                       const std::vector<glm::dvec3>& now) const {

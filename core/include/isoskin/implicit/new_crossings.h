@@ -3,6 +3,7 @@
 // rest are the model's: a garment over a body, a mouth modelled shut). The intersection guard's
 // side repair and the fold relaxation look for the same pairs.
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,6 +25,11 @@ class NewCrossings {
   /// triangle, or empty for all), only pairs with a triangle it marks. Refits the tree.
   std::vector<TrianglePair> find(const std::vector<glm::vec3>& now,
                                  const std::vector<bool>& tested);
+
+  /// The same pairs with both triangles in `among` (triangle indices, ascending), from a tree
+  /// built over those alone: cheaper than find when they are few.
+  std::vector<TrianglePair> findAmong(const std::vector<glm::vec3>& now,
+                                      const std::vector<uint32_t>& among) const;
 
   /// Of `pairs` (of these triangles, crossing at `before`), those that still cross at `now`
   /// (both one position per welded vertex): a pair none of whose corners moved does, the others
