@@ -93,6 +93,12 @@ void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
   deform(poseAt(frame), out);
 }
 
+void ImplicitDeformer::deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
+                                    const FrameVisitor& visit) {
+  if (tracker_) return tracker_->deformFrames(frames, poseAt, visit);
+  Deformer::deformFrames(frames, poseAt, visit);
+}
+
 void ImplicitDeformer::march(std::vector<State>& state, int round,
                              const TrackingStep* trackingStep) {
   const CorrectionParams& c = params_.correction;

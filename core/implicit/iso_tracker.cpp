@@ -239,16 +239,43 @@ void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress&
   out = std::move(state.shown);
 }
 
+void IsoTracker::evaluate(const PoseAtFrame& poseAt, int last, Sequence& sequence) {
+  const size_t n = static_cast<size_t>(std::max(last, -1) + 1);
+  sequence.poses.resize(n);
+  sequence.keys.resize(n);
+  uint64_t h = kHashSeed;
+  for (size_t f = 0; f < n; ++f) {
+    sequence.poses[f] = poseAt(static_cast<int>(f));
+    sequence.keys[f] = h = hashPose(h, sequence.poses[f]);
+  }
+}
+
 void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
                              Progress& progress) {
   if (frame < 0) return deform(poseAt(frame), out, progress);
-  std::vector<Pose> poses(static_cast<size_t>(frame) + 1);
-  std::vector<uint64_t> keys(poses.size());
-  uint64_t h = kHashSeed;
-  for (size_t f = 0; f < poses.size(); ++f) {
-    poses[f] = poseAt(static_cast<int>(f));
-    keys[f] = h = hashPose(h, poses[f]);
+  Sequence sequence;
+  evaluate(poseAt, frame, sequence);
+  deformAt(frame, sequence, out, progress);
+}
+
+void IsoTracker::deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
+                              const Deformer::FrameVisitor& visit) {
+  Sequence sequence;
+  evaluate(poseAt, frames.empty() ? -1 : *std::max_element(frames.begin(), frames.end()), sequence);
+  std::vector<glm::vec3> out;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (frames[i] < 0)
+      deform(poseAt(frames[i]), out);
+    else
+      deformAt(frames[i], sequence, out, noProgress());
+    visit(i, out);
   }
+}
+
+void IsoTracker::deformAt(int frame, const Sequence& sequence, std::vector<glm::vec3>& out,
+                          Progress& progress) {
+  const std::vector<Pose>& poses = sequence.poses;
+  const std::vector<uint64_t>& keys = sequence.keys;
   // States of another sequence are of no use any more.
   for (auto it = cache_.begin(); it != cache_.end() && it->first <= frame;)
     it = it->second.key != keys[static_cast<size_t>(it->first)] ? cache_.erase(it) : std::next(it);

@@ -204,17 +204,19 @@ std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::
   progress.start(("quality " + method.name()).c_str());
   std::vector<QualityMetrics> out;
   out.reserve(frames.size());
-  std::vector<glm::vec3> posed, ref;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (progress.wasInterrupted(static_cast<int>(100 * i / frames.size()))) {
-      progress.end();
-      throw Cancelled();
-    }
-    method.deformFrame(frames[i], poseAt, posed);
+  auto stop = [&](size_t done) {
+    if (!progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) return;
+    progress.end();
+    throw Cancelled();
+  };
+  if (!frames.empty()) stop(0);
+  std::vector<glm::vec3> ref;
+  method.deformFrames(frames, poseAt, [&](size_t i, const std::vector<glm::vec3>& posed) {
     ref.clear();
     if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
     out.push_back(measureQuality(rest, posed, ref));
-  }
+    if (i + 1 < frames.size()) stop(i + 1);
+  });
   progress.wasInterrupted(100);
   progress.end();
   return out;

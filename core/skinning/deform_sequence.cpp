@@ -7,20 +7,17 @@ namespace isoskin {
 void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFrame& poseAt,
                     Deformer& deformer, FrameSink& sink, Progress& progress) {
   progress.start(("deform " + deformer.name()).c_str());
-  std::vector<glm::vec3> positions;
-  bool begun = false;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    if (progress.wasInterrupted(static_cast<int>(100 * i / frames.size()))) {
-      progress.end();
-      throw Cancelled();
-    }
-    deformer.deformFrame(frames[i], poseAt, positions);
-    if (!begun) {
-      sink.begin(positions.size(), frames, fps);
-      begun = true;
-    }
+  auto stop = [&](size_t done) {
+    if (!progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) return;
+    progress.end();
+    throw Cancelled();
+  };
+  if (!frames.empty()) stop(0);
+  deformer.deformFrames(frames, poseAt, [&](size_t i, const std::vector<glm::vec3>& positions) {
+    if (i == 0) sink.begin(positions.size(), frames, fps);
     sink.write(frames[i], positions);
-  }
+    if (i + 1 < frames.size()) stop(i + 1);
+  });
   progress.wasInterrupted(100);
   sink.commit();
   progress.end();

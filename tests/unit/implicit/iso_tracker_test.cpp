@@ -80,6 +80,44 @@ TEST(IsoTracker, AFrameIsTheSameAloneAsInItsSequence) {
   EXPECT_FALSE(sameBytes(s, sequence[24]));
 }
 
+TEST(IsoTracker, ASequenceIsTheSameFrameByFrameAndEvaluatesEachPoseOnce) {
+  const std::vector<int> frames = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20};
+  std::vector<std::vector<glm::vec3>> single;
+  {
+    ImplicitDeformer d(arm().rig, arm().fields, tracking());
+    for (const int f : frames) {
+      single.emplace_back();
+      d.deformFrame(f, foldAt, single.back());
+    }
+  }
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  size_t evaluated = 0;
+  const PoseAtFrame counted = [&](int f) {
+    ++evaluated;
+    return foldAt(f);
+  };
+  size_t visited = 0;
+  d.deformFrames(frames, counted, [&](size_t i, const std::vector<glm::vec3>& positions) {
+    ASSERT_EQ(i, visited++);
+    EXPECT_TRUE(sameBytes(positions, single[i])) << "frame " << frames[i];
+  });
+  EXPECT_EQ(visited, frames.size());
+  EXPECT_EQ(evaluated, 21u);  // frames 0 .. 20, once each (frame by frame: 7 + 8 + .. + 21)
+  // A stop asked for by the visitor keeps the states cached on the way: frame 12 again tracks
+  // nothing.
+  ImplicitDeformer stopped(arm().rig, arm().fields, tracking());
+  EXPECT_THROW(stopped.deformFrames(frames, foldAt,
+                                    [&](size_t i, const std::vector<glm::vec3>&) {
+                                      if (frames[i] == 12) throw Cancelled();
+                                    }),
+               Cancelled);
+  const size_t made = stopped.correctionCount();
+  std::vector<glm::vec3> again;
+  stopped.deformFrame(12, foldAt, again);
+  EXPECT_EQ(stopped.correctionCount(), made);
+  EXPECT_TRUE(sameBytes(again, single[6]));
+}
+
 TEST(IsoTracker, ACachedFrameAskedAgainComesBackWithItsRecords) {
   // Frame 0 (a checkpoint) after the clip's later frames, as a looped playback asks for it:
   // the bytes and the records of frame 0 tracked first, and no correction made.

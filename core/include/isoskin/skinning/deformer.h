@@ -26,6 +26,20 @@ class Deformer {
   virtual void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) {
     deform(poseAt(frame), out);
   }
+  /// Called with (i, positions of frames[i]) after each frame, in order.
+  using FrameVisitor = std::function<void(size_t index, const std::vector<glm::vec3>& positions)>;
+  /// deformFrame for each of `frames` in order, the same positions, handed to `visit` (which may
+  /// throw to stop). A deformer with history evaluates the sequence's poses once for all of
+  /// them, where deformFrame evaluates poses 0 .. frame on every call (to tell whether the
+  /// sequence changed): exporting N frames costs N poses, not N^2 / 2.
+  virtual void deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
+                            const FrameVisitor& visit) {
+    std::vector<glm::vec3> positions;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      deformFrame(frames[i], poseAt, positions);
+      visit(i, positions);
+    }
+  }
 };
 
 /// "lbs" or "dqs"; throws InputError for another name. The rig must outlive the deformer.
