@@ -53,6 +53,7 @@ add_library(isoskin_core
   implicit/fold_relaxation.cpp
   implicit/global_field.cpp
   implicit/implicit_deformer.cpp
+  implicit/tangential_relaxation.cpp
   implicit/intersection_guard.cpp
   implicit/iso_tracker.cpp
   implicit/mean_value_weights.cpp

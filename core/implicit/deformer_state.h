@@ -23,4 +23,10 @@ struct ImplicitDeformer::State {
   int16_t contactBone = -1;  // with stop == Contact: the other bone
 };
 
+/// Stop reasons that end a vertex's march for the frame (the relaxation moves it no more).
+inline bool sticky(StopReason s) {
+  return s == StopReason::Contact || s == StopReason::FlatGradient ||
+         s == StopReason::MaxIterations;
+}
+
 }  // namespace isoskin

@@ -9,7 +9,6 @@
 #include "deformer_state.h"
 #include "for_each_welded.h"
 #include "isoskin/base/error.h"
-#include "isoskin/implicit/arap_target.h"
 #include "isoskin/implicit/contact_surface.h"
 #include "isoskin/implicit/crossing_push.h"
 #include "isoskin/implicit/displacement_smoothing.h"
@@ -19,15 +18,6 @@
 #include "isoskin/skinning/skinning.h"
 
 namespace isoskin {
-namespace {
-
-bool sticky(StopReason s) {
-  return s == StopReason::Contact || s == StopReason::FlatGradient ||
-         s == StopReason::MaxIterations;
-}
-
-}  // namespace
-
 struct ImplicitDeformer::Threads {
   struct Local {
     GlobalField::Evaluator eval;
@@ -303,41 +293,6 @@ void ImplicitDeformer::march(std::vector<State>& state, int round,
     s.grad = at.gradient;
     s.cached = true;
   });
-}
-
-void ImplicitDeformer::relax(std::vector<State>& state) {
-  const OneRingWeights& rw = rings_;
-  scratch_.resize(positions_.size());
-  const double epsilon = params_.correction.epsilon;
-  const bool arap = params_.correction.relaxationTarget == RelaxationTarget::Arap;
-  forEachWelded(state.size(), [&](size_t w) {
-    State& s = state[w];
-    const glm::dvec3 p = positions_[w];
-    scratch_[w] = p;
-    // Vertices on their iso value (mu < 4 epsilon there) stay, and so do the ones whose march
-    // has ended for this frame (contact, flat gradient, iteration limit).
-    const double iso = binding_.iso[w];
-    if ((sticky(s.stop) && !s.active) || !s.cached || std::abs(s.f - iso) < epsilon) return;
-    const double e = std::abs(s.f - iso) - 1.0;
-    const double mu = std::clamp(1.0 - e * e * e * e, 0.0, 1.0);
-    const double g = glm::length(s.grad);
-    if (!(mu > 0.0) || !(g > 0.0) || rw.offsets[w] == rw.offsets[w + 1]) return;
-    // The target's offset projected on the tangent plane: for the mean-value centroid, the
-    // tangential part of sum_j w_j (p_j - p) (the weights sum to 1).
-    glm::dvec3 c(0.0);
-    if (arap) {
-      c = arapOffset(rw, w, rest_, positions_);
-    } else {
-      for (uint32_t k = rw.offsets[w]; k < rw.offsets[w + 1]; ++k)
-        c += rw.weights[k] * (positions_[rw.ids[k]] - p);
-    }
-    const glm::dvec3 n = s.grad / g;
-    c -= glm::dot(c, n) * n;
-    scratch_[w] = p + mu * c;
-    s.cached = false;
-    s.active = true;  // marches again from where the relaxation put it
-  });
-  positions_.swap(scratch_);
 }
 
 void ImplicitDeformer::deformSkinning(const std::vector<glm::mat4>& skinning,
