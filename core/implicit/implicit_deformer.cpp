@@ -84,9 +84,9 @@ void ImplicitDeformer::deformFrame(int frame, const PoseAtFrame& poseAt,
 }
 
 void ImplicitDeformer::deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
-                                    const FrameVisitor& visit) {
-  if (tracker_) return tracker_->deformFrames(frames, poseAt, visit);
-  Deformer::deformFrames(frames, poseAt, visit);
+                                    const FrameVisitor& visit, Progress& progress) {
+  if (tracker_) return tracker_->deformFrames(frames, poseAt, visit, progress);
+  Deformer::deformFrames(frames, poseAt, visit, progress);
 }
 
 void ImplicitDeformer::march(std::vector<State>& state, int round,

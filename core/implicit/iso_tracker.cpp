@@ -239,43 +239,48 @@ void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress&
   out = std::move(state.shown);
 }
 
-void IsoTracker::evaluate(const PoseAtFrame& poseAt, int last, Sequence& sequence) {
-  const size_t n = static_cast<size_t>(std::max(last, -1) + 1);
-  sequence.poses.resize(n);
-  sequence.keys.resize(n);
+void IsoTracker::hashSequence(const PoseAtFrame& poseAt, int last, Progress& progress,
+                              std::vector<uint64_t>& keys) {
+  keys.resize(static_cast<size_t>(std::max(last, -1) + 1));
   uint64_t h = kHashSeed;
-  for (size_t f = 0; f < n; ++f) {
-    sequence.poses[f] = poseAt(static_cast<int>(f));
-    sequence.keys[f] = h = hashPose(h, sequence.poses[f]);
+  for (size_t f = 0; f < keys.size(); ++f) {
+    // A frame far into a sequence takes a while to hash alone (frame 10^8: a minute).
+    if (f % 4096 == 4095 && progress.wasInterrupted(-1)) throw Cancelled();
+    keys[f] = h = hashPose(h, poseAt(static_cast<int>(f)));
   }
 }
 
 void IsoTracker::deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
                              Progress& progress) {
   if (frame < 0) return deform(poseAt(frame), out, progress);
-  Sequence sequence;
-  evaluate(poseAt, frame, sequence);
-  deformAt(frame, sequence, out, progress);
+  std::vector<uint64_t> keys;
+  hashSequence(poseAt, frame, progress, keys);
+  deformAt(frame, poseAt, keys, out, progress);
 }
 
 void IsoTracker::deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
-                              const Deformer::FrameVisitor& visit) {
-  Sequence sequence;
-  evaluate(poseAt, frames.empty() ? -1 : *std::max_element(frames.begin(), frames.end()), sequence);
+                              const Deformer::FrameVisitor& visit, Progress& progress) {
+  // The percentages are the caller's (of its frames): here `progress` only asks for stops.
+  struct StopsOnly : Progress {
+    explicit StopsOnly(Progress& p) : caller(p) {}
+    bool wasInterrupted(int) override { return caller.wasInterrupted(-1); }
+    Progress& caller;
+  } stops(progress);
+  std::vector<uint64_t> keys;
+  hashSequence(poseAt, frames.empty() ? -1 : *std::max_element(frames.begin(), frames.end()), stops,
+               keys);
   std::vector<glm::vec3> out;
   for (size_t i = 0; i < frames.size(); ++i) {
     if (frames[i] < 0)
-      deform(poseAt(frames[i]), out);
+      deform(poseAt(frames[i]), out, stops);
     else
-      deformAt(frames[i], sequence, out, noProgress());
+      deformAt(frames[i], poseAt, keys, out, stops);
     visit(i, out);
   }
 }
 
-void IsoTracker::deformAt(int frame, const Sequence& sequence, std::vector<glm::vec3>& out,
-                          Progress& progress) {
-  const std::vector<Pose>& poses = sequence.poses;
-  const std::vector<uint64_t>& keys = sequence.keys;
+void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vector<uint64_t>& keys,
+                          std::vector<glm::vec3>& out, Progress& progress) {
   // States of another sequence are of no use any more.
   for (auto it = cache_.begin(); it != cache_.end() && it->first <= frame;)
     it = it->second.key != keys[static_cast<size_t>(it->first)] ? cache_.erase(it) : std::next(it);
@@ -300,9 +305,9 @@ void IsoTracker::deformAt(int frame, const Sequence& sequence, std::vector<glm::
     state = bindState();
   }
   for (int f = done + 1; f <= frame; ++f) {
-    progress.wasInterrupted(100 * (f - done - 1) / (frame - done));
+    progress.wasInterrupted(static_cast<int>(100LL * (f - done - 1) / (frame - done)));
     const bool kept = f % kCheckpointEvery == 0 || f == frame;
-    trackTo(state, poses[static_cast<size_t>(f)], progress, kept);
+    trackTo(state, poseAt(f), progress, kept);
     if (kept)
       cache_[f] = Cached{keys[static_cast<size_t>(f)], state, deformer_.corrections_,
                          deformer_.base_, deformer_.contacts_};

@@ -205,18 +205,24 @@ std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::
   std::vector<QualityMetrics> out;
   out.reserve(frames.size());
   auto stop = [&](size_t done) {
-    if (!progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) return;
-    progress.end();
-    throw Cancelled();
+    if (progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) throw Cancelled();
   };
-  if (!frames.empty()) stop(0);
   std::vector<glm::vec3> ref;
-  method.deformFrames(frames, poseAt, [&](size_t i, const std::vector<glm::vec3>& posed) {
-    ref.clear();
-    if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
-    out.push_back(measureQuality(rest, posed, ref));
-    if (i + 1 < frames.size()) stop(i + 1);
-  });
+  try {
+    if (!frames.empty()) stop(0);
+    method.deformFrames(
+        frames, poseAt,
+        [&](size_t i, const std::vector<glm::vec3>& posed) {
+          ref.clear();
+          if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
+          out.push_back(measureQuality(rest, posed, ref));
+          if (i + 1 < frames.size()) stop(i + 1);
+        },
+        progress);
+  } catch (const Cancelled&) {
+    progress.end();
+    throw;
+  }
   progress.wasInterrupted(100);
   progress.end();
   return out;

@@ -8,16 +8,22 @@ void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFram
                     Deformer& deformer, FrameSink& sink, Progress& progress) {
   progress.start(("deform " + deformer.name()).c_str());
   auto stop = [&](size_t done) {
-    if (!progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) return;
-    progress.end();
-    throw Cancelled();
+    if (progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) throw Cancelled();
   };
-  if (!frames.empty()) stop(0);
-  deformer.deformFrames(frames, poseAt, [&](size_t i, const std::vector<glm::vec3>& positions) {
-    if (i == 0) sink.begin(positions.size(), frames, fps);
-    sink.write(frames[i], positions);
-    if (i + 1 < frames.size()) stop(i + 1);
-  });
+  try {
+    if (!frames.empty()) stop(0);
+    deformer.deformFrames(
+        frames, poseAt,
+        [&](size_t i, const std::vector<glm::vec3>& positions) {
+          if (i == 0) sink.begin(positions.size(), frames, fps);
+          sink.write(frames[i], positions);
+          if (i + 1 < frames.size()) stop(i + 1);
+        },
+        progress);
+  } catch (const Cancelled&) {
+    progress.end();
+    throw;
+  }
   progress.wasInterrupted(100);
   sink.commit();
   progress.end();

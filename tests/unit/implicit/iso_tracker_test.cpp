@@ -80,7 +80,7 @@ TEST(IsoTracker, AFrameIsTheSameAloneAsInItsSequence) {
   EXPECT_FALSE(sameBytes(s, sequence[24]));
 }
 
-TEST(IsoTracker, ASequenceIsTheSameFrameByFrameAndEvaluatesEachPoseOnce) {
+TEST(IsoTracker, ASequenceIsTheSameFrameByFrameAndHashesEachPoseOnce) {
   const std::vector<int> frames = {6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20};
   std::vector<std::vector<glm::vec3>> single;
   {
@@ -97,19 +97,26 @@ TEST(IsoTracker, ASequenceIsTheSameFrameByFrameAndEvaluatesEachPoseOnce) {
     return foldAt(f);
   };
   size_t visited = 0;
-  d.deformFrames(frames, counted, [&](size_t i, const std::vector<glm::vec3>& positions) {
-    ASSERT_EQ(i, visited++);
-    EXPECT_TRUE(sameBytes(positions, single[i])) << "frame " << frames[i];
-  });
+  d.deformFrames(
+      frames, counted,
+      [&](size_t i, const std::vector<glm::vec3>& positions) {
+        ASSERT_EQ(i, visited++);
+        EXPECT_TRUE(sameBytes(positions, single[i])) << "frame " << frames[i];
+      },
+      noProgress());
   EXPECT_EQ(visited, frames.size());
-  EXPECT_EQ(evaluated, 21u);  // frames 0 .. 20, once each (frame by frame: 7 + 8 + .. + 21)
+  // Frames 0 .. 20 hashed once and tracked once; frame by frame, the hashing alone evaluates
+  // 7 + 8 + .. + 21 = 210 poses.
+  EXPECT_EQ(evaluated, 42u);
   // A stop asked for by the visitor keeps the states cached on the way: frame 12 again tracks
   // nothing.
   ImplicitDeformer stopped(arm().rig, arm().fields, tracking());
-  EXPECT_THROW(stopped.deformFrames(frames, foldAt,
-                                    [&](size_t i, const std::vector<glm::vec3>&) {
-                                      if (frames[i] == 12) throw Cancelled();
-                                    }),
+  EXPECT_THROW(stopped.deformFrames(
+                   frames, foldAt,
+                   [&](size_t i, const std::vector<glm::vec3>&) {
+                     if (frames[i] == 12) throw Cancelled();
+                   },
+                   noProgress()),
                Cancelled);
   const size_t made = stopped.correctionCount();
   std::vector<glm::vec3> again;
@@ -221,6 +228,28 @@ TEST(IsoTracker, ACancelledTrackKeepsItsCheckpointsAndResumesToTheSameBytes) {
   ASSERT_FALSE(never.percents.empty());
   EXPECT_EQ(never.percents.front(), 0);
   EXPECT_LT(never.percents.size(), 41u);
+}
+
+TEST(IsoTracker, ASequenceStopsInsideAFrameWhenItsProgressAsks) {
+  // One far frame is a long track: the stop comes between its sub-steps, with no percentage
+  // given (those are the caller's, of its frames), and the checkpoints stay.
+  std::vector<glm::vec3> whole;
+  ImplicitDeformer reference(arm().rig, arm().fields, tracking());
+  reference.deformFrame(40, foldAt, whole);
+  ImplicitDeformer d(arm().rig, arm().fields, tracking());
+  StopAfter stop(60);  // about frame 29, past frame 16's checkpoint (two polls a frame)
+  size_t visited = 0;
+  EXPECT_THROW(d.deformFrames(
+                   {40}, foldAt, [&](size_t, const std::vector<glm::vec3>&) { ++visited; }, stop),
+               Cancelled);
+  EXPECT_EQ(visited, 0u);
+  EXPECT_TRUE(stop.percents.empty());
+  const size_t made = d.correctionCount();
+  std::vector<glm::vec3> out;
+  d.deformFrame(40, foldAt, out);
+  EXPECT_TRUE(sameBytes(out, whole));
+  // Resumed from a checkpoint: fewer corrections than the whole track from the bind pose.
+  EXPECT_LT(d.correctionCount() - made, reference.correctionCount());
 }
 
 TEST(IsoTracker, LargeStepsAreSubStepped) {

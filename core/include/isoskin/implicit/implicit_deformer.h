@@ -144,9 +144,9 @@ class ImplicitDeformer : public Deformer {
   void deform(const Pose& pose, std::vector<glm::vec3>& out) override;
   /// Tracking: frame `frame` tracked along poseAt's frames 0, 1, .. frame (iso_tracker.h).
   void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out) override;
-  /// Tracking: deformFrame for each frame, poseAt's poses evaluated once (iso_tracker.h).
+  /// Tracking: deformFrame for each frame, poseAt's poses hashed once (iso_tracker.h).
   void deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
-                    const FrameVisitor& visit) override;
+                    const FrameVisitor& visit, Progress& progress) override;
   /// The same with `progress`: under tracking it gets the percentage of the frames to track,
   /// and a stop it asks for throws Cancelled between sub-steps (a later call resumes from the
   /// states cached on the way).

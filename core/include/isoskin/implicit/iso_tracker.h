@@ -77,10 +77,12 @@ class IsoTracker {
   /// A cached frame asked again is given back with its records, tracking nothing.
   void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
                    Progress& progress = noProgress());
-  /// deformFrame for each of `frames` in order (Deformer::deformFrames), the sequence's poses
-  /// evaluated once for all of them; `visit` may throw to stop (the states cached stay).
+  /// deformFrame for each of `frames` in order (Deformer::deformFrames), the sequence hashed
+  /// once for all of them; `visit` may throw to stop, and a stop `progress` asks for throws
+  /// Cancelled between sub-steps (the states cached on the way stay either way). `progress`
+  /// gets no percentage: those are the caller's, of its frames.
   void deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
-                    const Deformer::FrameVisitor& visit);
+                    const Deformer::FrameVisitor& visit, Progress& progress);
   /// Number of cached states (for tests).
   size_t cachedStates() const { return cache_.size(); }
 
@@ -95,16 +97,14 @@ class IsoTracker {
     std::vector<glm::vec3> base;
     std::vector<int16_t> lastContacts;
   };
-  /// Frames 0 .. n - 1 of a sequence: their poses and keys (the hash of poses 0 .. f).
-  struct Sequence {
-    std::vector<Pose> poses;
-    std::vector<uint64_t> keys;
-  };
-  /// Frames 0 .. last of `poseAt` (none for last < 0).
-  static void evaluate(const PoseAtFrame& poseAt, int last, Sequence& sequence);
-  /// deformFrame of `frame` (0 .. the sequence's last) from the cache, `sequence` evaluated.
-  void deformAt(int frame, const Sequence& sequence, std::vector<glm::vec3>& out,
-                Progress& progress);
+  /// Per frame 0 .. last of `poseAt` (none for last < 0): the hash of the poses of frames
+  /// 0 .. f, the key of f's cached state. 8 bytes a frame: the poses are not kept (a tracked
+  /// frame evaluates its pose again). Throws Cancelled when `progress` asks for a stop.
+  static void hashSequence(const PoseAtFrame& poseAt, int last, Progress& progress,
+                           std::vector<uint64_t>& keys);
+  /// deformFrame of `frame` from the cache, `keys` from hashSequence up to it or further.
+  void deformAt(int frame, const PoseAtFrame& poseAt, const std::vector<uint64_t>& keys,
+                std::vector<glm::vec3>& out, Progress& progress);
   /// One sub-step: correct at `pose` from `state` carried there; when the carried start has
   /// pairs of crossing triangles each with a corner that was in contact with the other's home
   /// bone, crossing neither in `state` nor in this pose's base skinning, over at least

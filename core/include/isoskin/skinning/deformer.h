@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "isoskin/base/progress.h"
 #include "isoskin/rig/pose.h"
 #include "isoskin/rig/rig.h"
 
@@ -29,11 +30,13 @@ class Deformer {
   /// Called with (i, positions of frames[i]) after each frame, in order.
   using FrameVisitor = std::function<void(size_t index, const std::vector<glm::vec3>& positions)>;
   /// deformFrame for each of `frames` in order, the same positions, handed to `visit` (which may
-  /// throw to stop). A deformer with history evaluates the sequence's poses once for all of
-  /// them, where deformFrame evaluates poses 0 .. frame on every call (to tell whether the
-  /// sequence changed): exporting N frames costs N poses, not N^2 / 2.
+  /// throw to stop). A deformer with history hashes the sequence's poses once for all of them,
+  /// where deformFrame does poses 0 .. frame on every call (to tell whether the sequence
+  /// changed): exporting N frames costs N poses, not N^2 / 2; and it throws Cancelled between
+  /// its sub-steps when `progress` asks for a stop (a far frame is a long track), reporting no
+  /// percentage (those are the caller's).
   virtual void deformFrames(const std::vector<int>& frames, const PoseAtFrame& poseAt,
-                            const FrameVisitor& visit) {
+                            const FrameVisitor& visit, Progress& /*progress*/) {
     std::vector<glm::vec3> positions;
     for (size_t i = 0; i < frames.size(); ++i) {
       deformFrame(frames[i], poseAt, positions);
