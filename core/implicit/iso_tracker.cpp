@@ -244,7 +244,7 @@ void IsoTracker::hashSequence(const PoseAtFrame& poseAt, int last, Progress& pro
   keys.resize(static_cast<size_t>(std::max(last, -1) + 1));
   uint64_t h = kHashSeed;
   for (size_t f = 0; f < keys.size(); ++f) {
-    // A frame far into a sequence takes a while to hash alone (frame 10^8: a minute).
+    // A frame far into a sequence takes long to hash alone: a stop is heard on the way.
     if (f % 4096 == 4095 && progress.wasInterrupted(-1)) throw Cancelled();
     keys[f] = h = hashPose(h, poseAt(static_cast<int>(f)));
   }
