@@ -140,7 +140,7 @@ void runCrossings(benchmark::State& state, const Rig& rig) {
 
 // Whole passes over frames 1 .. the clip's last, at least 100 frames: every run times the same
 // frames, so tracking's sub-steps per frame, and its ratio to stateless, do not depend on where
-// the run stopped (by time, the male's ratio went from 1.50 to 1.61 with the frames timed).
+// the run stopped (stopped by time, the male's read 1.50 to 1.61 corrections a frame).
 void registerImplicit(const std::string& name, const Rig* rig) {
   const AnimationClip* clip = rig->clips.empty() ? nullptr : &rig->clips.front();
   const int pass = clip ? std::max(1, static_cast<int>(clip->duration * 30.0f) - 1) : 1;
