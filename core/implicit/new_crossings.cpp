@@ -16,9 +16,7 @@ std::vector<TrianglePair> NewCrossings::find(const std::vector<glm::vec3>& now,
       bvh_, now, triangles_, triangles_,
       tested.empty() ? std::vector<bool>(triangles_.size(), true) : tested);
   pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
-                             [&](const TrianglePair& p) {
-                               return std::binary_search(restPairs_.begin(), restPairs_.end(), p);
-                             }),
+                             [&](const TrianglePair& p) { return crossesAtRest(p); }),
               pairs.end());
   return pairs;
 }
@@ -31,7 +29,7 @@ std::vector<TrianglePair> NewCrossings::findAmong(const std::vector<glm::vec3>& 
   std::vector<TrianglePair> pairs;
   for (const TrianglePair& p : intersectingTrianglePairs(now, triangles, triangles)) {
     const TrianglePair q{among[p.first], among[p.second]};
-    if (!std::binary_search(restPairs_.begin(), restPairs_.end(), q)) pairs.push_back(q);
+    if (!crossesAtRest(q)) pairs.push_back(q);
   }
   return pairs;
 }

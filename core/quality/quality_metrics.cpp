@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "isoskin/base/error.h"
 #include "isoskin/rig/rest_mesh.h"
 
 namespace isoskin {
@@ -201,29 +200,16 @@ QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
 std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::vector<int>& frames,
                                             const PoseAtFrame& poseAt, Deformer& method,
                                             Deformer* reference, Progress& progress) {
-  progress.start(("quality " + method.name()).c_str());
   std::vector<QualityMetrics> out;
   out.reserve(frames.size());
-  auto stop = [&](size_t done) {
-    if (progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) throw Cancelled();
-  };
   std::vector<glm::vec3> ref;
-  try {
-    if (!frames.empty()) stop(0);
-    method.deformFrames(
-        frames, poseAt,
-        [&](size_t i, const std::vector<glm::vec3>& posed) {
-          ref.clear();
-          if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
-          out.push_back(measureQuality(rest, posed, ref));
-          if (i + 1 < frames.size()) stop(i + 1);
-        },
-        progress);
-  } catch (const Cancelled&) {
-    progress.end();
-    throw;
-  }
-  progress.wasInterrupted(100);
+  playFrames(("quality " + method.name()).c_str(), frames, poseAt, method,
+             [&](size_t i, const std::vector<glm::vec3>& posed) {
+               ref.clear();
+               if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
+               out.push_back(measureQuality(rest, posed, ref));
+             },
+             progress);
   progress.end();
   return out;
 }

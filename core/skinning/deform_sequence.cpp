@@ -4,9 +4,9 @@
 
 namespace isoskin {
 
-void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFrame& poseAt,
-                    Deformer& deformer, FrameSink& sink, Progress& progress) {
-  progress.start(("deform " + deformer.name()).c_str());
+void playFrames(const char* name, const std::vector<int>& frames, const PoseAtFrame& poseAt,
+                Deformer& deformer, const Deformer::FrameVisitor& visit, Progress& progress) {
+  progress.start(name);
   auto stop = [&](size_t done) {
     if (progress.wasInterrupted(static_cast<int>(100 * done / frames.size()))) throw Cancelled();
   };
@@ -15,8 +15,7 @@ void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFram
     deformer.deformFrames(
         frames, poseAt,
         [&](size_t i, const std::vector<glm::vec3>& positions) {
-          if (i == 0) sink.begin(positions.size(), frames, fps);
-          sink.write(frames[i], positions);
+          visit(i, positions);
           if (i + 1 < frames.size()) stop(i + 1);
         },
         progress);
@@ -25,6 +24,16 @@ void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFram
     throw;
   }
   progress.wasInterrupted(100);
+}
+
+void deformSequence(const std::vector<int>& frames, double fps, const PoseAtFrame& poseAt,
+                    Deformer& deformer, FrameSink& sink, Progress& progress) {
+  playFrames(("deform " + deformer.name()).c_str(), frames, poseAt, deformer,
+             [&](size_t i, const std::vector<glm::vec3>& positions) {
+               if (i == 0) sink.begin(positions.size(), frames, fps);
+               sink.write(frames[i], positions);
+             },
+             progress);
   sink.commit();
   progress.end();
 }

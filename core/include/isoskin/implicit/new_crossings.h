@@ -3,6 +3,7 @@
 // rest are the model's: a garment over a body, a mouth modelled shut). The intersection guard's
 // side repair and the fold relaxation look for the same pairs.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,10 @@ class NewCrossings {
                                           const std::vector<glm::dvec3>& now) const;
 
  private:
+  bool crossesAtRest(const TrianglePair& p) const {
+    return std::binary_search(restPairs_.begin(), restPairs_.end(), p);
+  }
+
   std::vector<glm::uvec3> triangles_;    // welded ids
   std::vector<TrianglePair> restPairs_;  // sorted
   TriangleBvh bvh_;
