@@ -39,7 +39,9 @@ nlohmann::json resultJson(const MethodResult& r) {
                       {"mean_self_intersections", s.meanSelfIntersections},
                       {"max_self_intersections", s.maxSelfIntersections},
                       {"mean_edge_distortion", s.meanEdgeDistortion},
-                      {"max_edge_distortion", s.maxEdgeDistortion}};
+                      {"max_edge_distortion", s.maxEdgeDistortion},
+                      {"max_jitter", optionalJson(s.maxJitter)},
+                      {"mean_jitter", optionalJson(s.meanJitter)}};
   if (s.displacement) {
     j["max_displacement_from_lbs"] = s.displacement->max;
     j["mean_displacement_from_lbs"] = s.displacement->mean;
@@ -56,15 +58,19 @@ std::string percent(const std::optional<double>& ratio) {
 }
 
 void printTable(const std::vector<MethodResult>& results) {
-  std::printf("%-10s %7s %10s %10s %9s %11s %9s %10s %10s %12s %12s\n", "method", "frames",
-              "volume", "worst vol", "vol err", "self-int", "max s-i", "edge mean", "edge max",
-              "max d(LBS)", "mean d(LBS)");
+  std::printf("%-10s %7s %10s %10s %9s %11s %9s %10s %10s %9s %9s %12s %12s\n", "method",
+              "frames", "volume", "worst vol", "vol err", "self-int", "max s-i", "edge mean",
+              "edge max", "jitter", "max jit", "max d(LBS)", "mean d(LBS)");
   for (const MethodResult& r : results) {
     const QualitySummary& s = r.summary;
     std::printf("%-10s %7zu %10s %10s %9s %11.1f %9zu %10.4f %10.4f", r.method.c_str(), s.frames,
                 percent(s.meanVolumeRatio).c_str(), percent(s.worstVolumeRatio).c_str(),
                 percent(s.meanVolumeError).c_str(), s.meanSelfIntersections, s.maxSelfIntersections,
                 s.meanEdgeDistortion, s.maxEdgeDistortion);
+    if (s.maxJitter)
+      std::printf(" %8.3f%% %8.3f%%", 100.0 * *s.meanJitter, 100.0 * *s.maxJitter);
+    else
+      std::printf(" %9s %9s", "-", "-");
     if (s.displacement)
       std::printf(" %11.3f%% %11.3f%%\n", 100.0 * s.displacement->maxRelative,
                   100.0 * s.displacement->meanRelative);
@@ -75,8 +81,10 @@ void printTable(const std::vector<MethodResult>& results) {
       "volume: enclosed volume of the closed welded components relative to rest (mean "
       "over frames; worst: farthest from 100%%; vol err: mean of |V / V0 - 1|); self-int: triangle "
       "pairs that intersect "
-      "but do not at rest and share no vertex; edge: |l / l0 - 1|; d(LBS): displacement "
-      "from LBS, %% of the rest diagonal\n");
+      "but do not at rest and share no vertex; edge: |l / l0 - 1|; jitter: a frame's largest "
+      "|x(t) - 2 x(t-1) + x(t-2)| of a vertex, over the two frames before it, %% of the rest "
+      "diagonal, the mean and the max over frames; "
+      "d(LBS): displacement from LBS, %% of the rest diagonal\n");
 }
 
 }  // namespace

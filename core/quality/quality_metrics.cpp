@@ -154,12 +154,25 @@ QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::ve
   return m;
 }
 
+double frameJitter(const QualityRest& rest, const std::vector<glm::vec3>& x0,
+                   const std::vector<glm::vec3>& x1, const std::vector<glm::vec3>& x2) {
+  requireSize(x0.size(), rest.vertexCount, "the first frame");
+  requireSize(x1.size(), rest.vertexCount, "the second frame");
+  requireSize(x2.size(), rest.vertexCount, "the third frame");
+  double worst = 0.0;
+  for (const uint32_t v : rest.representative)
+    worst = std::max(worst, glm::length(glm::dvec3(x2[v]) - 2.0 * glm::dvec3(x1[v]) +
+                                        glm::dvec3(x0[v])));
+  return rest.diagonal > 0.0f ? worst / rest.diagonal : 0.0;
+}
+
 QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
   QualitySummary s;
   s.frames = frames.size();
   if (frames.empty()) return s;
   double volumeSum = 0.0, volumeErrorSum = 0.0, pairSum = 0.0, edgeSum = 0.0, dispMeanSum = 0.0;
-  size_t volumeFrames = 0, dispFrames = 0;
+  size_t volumeFrames = 0, dispFrames = 0, jitterFrames = 0;
+  double jitterSum = 0.0;
   DisplacementStats disp;
   for (const QualityMetrics& m : frames) {
     if (m.volumeRatio) {
@@ -181,7 +194,13 @@ QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames) {
       disp.meanRelative += m.displacement->meanRelative;
       ++dispFrames;
     }
+    if (m.jitter) {
+      s.maxJitter = std::max(s.maxJitter.value_or(0.0), *m.jitter);
+      jitterSum += *m.jitter;
+      ++jitterFrames;
+    }
   }
+  if (jitterFrames > 0) s.meanJitter = jitterSum / static_cast<double>(jitterFrames);
   const double n = static_cast<double>(frames.size());
   if (volumeFrames > 0) {
     s.meanVolumeRatio = volumeSum / static_cast<double>(volumeFrames);
@@ -202,12 +221,15 @@ std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::
                                             Deformer* reference, Progress& progress) {
   std::vector<QualityMetrics> out;
   out.reserve(frames.size());
-  std::vector<glm::vec3> ref;
+  std::vector<glm::vec3> ref, before, last;  // the two frames before this one
   playFrames(("quality " + method.name()).c_str(), frames, poseAt, method,
              [&](size_t i, const std::vector<glm::vec3>& posed) {
                ref.clear();
                if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
                out.push_back(measureQuality(rest, posed, ref));
+               if (i >= 2) out.back().jitter = frameJitter(rest, before, last, posed);
+               before.swap(last);
+               last = posed;
              },
              progress);
   progress.end();

@@ -187,6 +187,16 @@ isoskin_cli_test(compare_arm 0 ARGS compare default --clip bend --frames 30:60:1
                  STDOUT "4 frames.*lbs +4 .*dqs +4 .*deltamush +4 .*implicit +4 ")
 isoskin_cli_test(compare_json 0 ARGS compare default --clip bend --frames 60:60 --methods lbs,implicit --json
                  STDOUT "\"method\": \"lbs\".*\"method\": \"implicit\"")
+# A stateless method holds still while the pose holds (past the clip's end): no jitter; with two
+# frames there is none to measure.
+isoskin_cli_test(compare_jitter_hold 0 ARGS compare default --clip bend --frames 60:66 --methods lbs,dqs --json
+                 STDOUT "\"max_jitter\": 0\\.0,[^}]*\"method\": \"lbs\"[^}]*}[^}]*\"max_jitter\": 0\\.0,[^}]*\"method\": \"dqs\"")
+isoskin_cli_test(compare_jitter_column 0 ARGS compare default --clip bend --frames 0:60:30 --methods lbs
+                 STDOUT "jitter +max jit")
+isoskin_cli_test(compare_jitter_json 0 ARGS compare default --clip bend --frames 0:60:30 --methods lbs --json
+                 STDOUT "\"max_jitter\": 0\\.[0-9]*[1-9].*\"mean_jitter\"")
+isoskin_cli_test(compare_jitter_two_frames 0 ARGS compare default --clip bend --frames 0:1 --methods lbs --json
+                 STDOUT "\"max_jitter\": null")
 isoskin_cli_test(compare_past_the_clip 0 ARGS compare default --clip bend --frames 60:70:10 --methods lbs
                  STDOUT "2 frames" STDERR "clip 'bend' ends at frame 60 at 30 fps; the frames after it hold")
 isoskin_cli_test(compare_bad_method 1 ARGS compare default --methods lbs,foo STDERR "unknown method 'foo'")

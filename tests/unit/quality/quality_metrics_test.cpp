@@ -138,6 +138,30 @@ TEST(QualityMetrics, DisplacementFromReference) {
   EXPECT_THROW(measureQuality(rest, moved, {glm::vec3(0.0f)}), std::invalid_argument);
 }
 
+TEST(QualityMetrics, JitterIsTheSecondDifferenceOverTheDiagonal) {
+  const Rig cube = unitCube();
+  const QualityRest rest = makeQualityRest(cube);
+  auto moved = [&](const glm::vec3& by) {
+    return transformed(cube.restPositions, glm::translate(glm::mat4(1.0f), by));
+  };
+  // Steady motion, turning or not, has none beyond its acceleration.
+  EXPECT_NEAR(frameJitter(rest, moved({0, 0, 0}), moved({0.5f, 0, 0}), moved({1, 0, 0})), 0.0,
+              1e-6);
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(10.0f), glm::vec3(0, 0, 1));
+  const std::vector<glm::vec3> turned = transformed(cube.restPositions, turn);
+  const std::vector<glm::vec3> twice = transformed(turned, turn);
+  // |x2 - 2 x1 + x0| of a point at r from the axis turned by 10 degrees twice: 4 r sin^2(5 deg).
+  const double corner = std::sqrt(2.0), sin5 = std::sin(glm::radians(5.0));
+  EXPECT_NEAR(frameJitter(rest, cube.restPositions, turned, twice),
+              4.0 * corner * sin5 * sin5 / std::sqrt(3.0), 1e-6);
+  // One vertex alternating by 0.1 while the rest hold: 4 times its half-distance, 0.2.
+  std::vector<glm::vec3> flicker = cube.restPositions;
+  flicker[3].z += 0.1f;
+  EXPECT_NEAR(frameJitter(rest, cube.restPositions, flicker, cube.restPositions),
+              0.2 / std::sqrt(3.0), 1e-6);
+  EXPECT_THROW(frameJitter(rest, cube.restPositions, flicker, {}), std::invalid_argument);
+}
+
 TEST(QualityMetrics, SeamsWeldIntoOneClosedComponent) {
   const Rig seams = seamCube();
   ASSERT_EQ(seams.vertexCount(), 24u);
@@ -220,6 +244,12 @@ TEST(QualityMetrics, SummaryOverFrames) {
   EXPECT_NEAR(s.displacement->mean, 0.75, 1e-12);
   EXPECT_NEAR(s.displacement->maxRelative, 0.4, 1e-12);
   EXPECT_NEAR(s.displacement->meanRelative, 0.075, 1e-12);
+
+  EXPECT_FALSE(s.maxJitter.has_value());  // no frame had one
+  frames[1].jitter = 0.02;
+  frames[2].jitter = 0.04;
+  EXPECT_NEAR(*summariseQuality(frames).maxJitter, 0.04, 1e-12);
+  EXPECT_NEAR(*summariseQuality(frames).meanJitter, 0.03, 1e-12);  // over the frames with one
 
   std::vector<QualityMetrics> open(2);
   EXPECT_FALSE(summariseQuality(open).meanVolumeRatio.has_value());

@@ -1,7 +1,8 @@
 #pragma once
 // Quality metrics of a deformed mesh, computed the same way for every method (LBS, DQS, Delta
 // Mush, implicit skinning): enclosed volume relative to rest, self-intersecting triangle pairs
-// that are new since rest, edge-length distortion, and displacement from a reference (LBS).
+// that are new since rest, edge-length distortion, displacement from a reference (LBS), and
+// over a sequence, the jitter: how far the skin departs from moving smoothly between frames.
 //
 // Inputs are posed positions in the model frame (rig.h), one per rest position in the file's
 // order; the geometry is the rig's triangles over those positions and the topology is the
@@ -85,6 +86,9 @@ struct QualityMetrics {
   double maxEdgeDistortion = 0.0;
   /// Displacement from the reference positions, when some were given.
   std::optional<DisplacementStats> displacement;
+  /// The jitter (frameJitter) from the two frames before this one in a sequence; empty for the
+  /// first two frames and for a frame measured alone.
+  std::optional<double> jitter;
 };
 
 /// Measures `posed` (rest.vertexCount positions, model frame). `reference`: empty, or one
@@ -98,6 +102,15 @@ QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::ve
 /// Sorted.
 std::vector<TrianglePair> newIntersectingPairs(const QualityRest& rest,
                                                const std::vector<glm::vec3>& posed);
+
+/// The jitter of three consecutive frames (positions as for measureQuality, `rest.vertexCount`
+/// each, frames evenly spaced): max over welded vertices of |x2 - 2 x1 + x0| over the rest
+/// bounding diagonal, the second difference. Skin in smooth motion has little (its acceleration
+/// times the frame step squared); skin that alternates between two positions while the pose
+/// holds has 4 times the half-distance between them, which a stateless method never does.
+/// Throws std::invalid_argument when a size does not match.
+double frameJitter(const QualityRest& rest, const std::vector<glm::vec3>& x0,
+                   const std::vector<glm::vec3>& x1, const std::vector<glm::vec3>& x2);
 
 /// Statistics over the frames of a sequence.
 struct QualitySummary {
@@ -113,12 +126,15 @@ struct QualitySummary {
   double maxEdgeDistortion = 0.0;      // max over frames of each frame's max
   /// max: max over frames of each frame's max; mean: mean over frames of each frame's mean.
   std::optional<DisplacementStats> displacement;
+  /// Max and mean over the frames that have one of each frame's jitter; empty without any.
+  std::optional<double> maxJitter, meanJitter;
 };
 
 QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames);
 
-/// Deforms each frame with `method` and measures it; when `reference` is not null it deforms
-/// the same pose with it too and measures the displacement from it. Reports progress as
+/// Deforms each frame with `method` and measures it, the jitter from the frame's two before it
+/// in `frames` included; when `reference` is not null it deforms the same pose with it too and
+/// measures the displacement from it. Reports progress as
 /// "quality NAME" and throws Cancelled when asked to stop.
 std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::vector<int>& frames,
                                             const PoseAtFrame& poseAt, Deformer& method,
