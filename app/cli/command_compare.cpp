@@ -58,9 +58,9 @@ std::string percent(const std::optional<double>& ratio) {
 }
 
 void printTable(const std::vector<MethodResult>& results) {
-  std::printf("%-10s %7s %10s %10s %9s %11s %9s %10s %10s %9s %9s %12s %12s\n", "method",
-              "frames", "volume", "worst vol", "vol err", "self-int", "max s-i", "edge mean",
-              "edge max", "jitter", "max jit", "max d(LBS)", "mean d(LBS)");
+  std::printf("%-10s %7s %10s %10s %9s %11s %9s %10s %10s %9s %9s %12s %12s\n", "method", "frames",
+              "volume", "worst vol", "vol err", "self-int", "max s-i", "edge mean", "edge max",
+              "jitter", "max jit", "max d(LBS)", "mean d(LBS)");
   for (const MethodResult& r : results) {
     const QualitySummary& s = r.summary;
     std::printf("%-10s %7zu %10s %10s %9s %11.1f %9zu %10.4f %10.4f", r.method.c_str(), s.frames,

@@ -161,8 +161,8 @@ double frameJitter(const QualityRest& rest, const std::vector<glm::vec3>& x0,
   requireSize(x2.size(), rest.vertexCount, "the third frame");
   double worst = 0.0;
   for (const uint32_t v : rest.representative)
-    worst = std::max(worst, glm::length(glm::dvec3(x2[v]) - 2.0 * glm::dvec3(x1[v]) +
-                                        glm::dvec3(x0[v])));
+    worst = std::max(worst,
+                     glm::length(glm::dvec3(x2[v]) - 2.0 * glm::dvec3(x1[v]) + glm::dvec3(x0[v])));
   return rest.diagonal > 0.0f ? worst / rest.diagonal : 0.0;
 }
 
