@@ -82,8 +82,9 @@ void printTable(const std::vector<MethodResult>& results) {
       "over frames; worst: farthest from 100%%; vol err: mean of |V / V0 - 1|); self-int: triangle "
       "pairs that intersect "
       "but do not at rest and share no vertex; edge: |l / l0 - 1|; jitter: a frame's largest "
-      "|x(t) - 2 x(t-1) + x(t-2)| of a vertex, over the two frames before it, %% of the rest "
-      "diagonal, the mean and the max over frames; "
+      "|d(t) - 2 d(t-1) + d(t-2)| of a vertex, d its displacement from LBS, over the two frames "
+      "before it, %% of the rest diagonal, the mean and the max over frames (a stateless method "
+      "holding a pose has none); "
       "d(LBS): displacement from LBS, %% of the rest diagonal\n");
 }
 

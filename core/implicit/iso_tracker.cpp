@@ -322,18 +322,36 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
   // Resume strictly before `frame`, so the deformer's records are this frame's.
   TrackingState state;
   int done = -1;
+  const Cached* resumed = nullptr;
   const auto next = cache_.lower_bound(frame);
   if (next != cache_.begin()) {
     const auto it = std::prev(next);
     state = it->second.state;
     done = it->first;
+    resumed = &it->second;
   } else {
     state = bindState();
   }
+  Pose pose = poseAt(done + 1);
   for (int f = done + 1; f <= frame; ++f) {
     progress.wasInterrupted(static_cast<int>(100LL * (f - done - 1) / (frame - done)));
     const bool kept = f % kCheckpointEvery == 0 || f == frame;
-    trackTo(state, poseAt(f), progress, kept);
+    Pose after = f < frame ? poseAt(f + 1) : Pose{};
+    if (f > 0 && samePose(state.pose, pose)) {
+      // A held pose keeps the skin it was reached with, and its records. Corrected again from
+      // its own result, skin that a stage after the march had moved across a contact surface
+      // went back onto it, frame after frame (the arm held at 165 degrees: vertices moving by
+      // up to 4% of the diagonal every frame; core/implicit/README.md).
+      if (f == done + 1 && resumed != nullptr) {
+        deformer_.corrections_ = resumed->corrections;
+        deformer_.base_ = resumed->base;
+        deformer_.contacts_ = resumed->lastContacts;
+      }
+    } else {
+      // The frame before a hold is shown: the hold gives back its skin and records.
+      trackTo(state, pose, progress, kept || (f < frame && samePose(pose, after)));
+    }
+    pose = std::move(after);
     if (kept)
       cache_[f] = Cached{keys[static_cast<size_t>(f)], state, deformer_.corrections_,
                          deformer_.base_, deformer_.contacts_};

@@ -221,15 +221,21 @@ std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::
                                             Deformer* reference, Progress& progress) {
   std::vector<QualityMetrics> out;
   out.reserve(frames.size());
-  std::vector<glm::vec3> ref, before, last;  // the two frames before this one
+  // The jitter is of the displacement from the reference when there is one: the animation's
+  // own acceleration (a hand swung fast) is in both and leaves the correction's.
+  std::vector<glm::vec3> ref, before, last, now;  // the two frames before this one, and this
   playFrames(("quality " + method.name()).c_str(), frames, poseAt, method,
              [&](size_t i, const std::vector<glm::vec3>& posed) {
                ref.clear();
                if (reference != nullptr) reference->deformFrame(frames[i], poseAt, ref);
                out.push_back(measureQuality(rest, posed, ref));
-               if (i >= 2) out.back().jitter = frameJitter(rest, before, last, posed);
+               now = posed;
+               if (reference != nullptr)
+                 for (size_t v = 0; v < now.size(); ++v)
+                   now[v] -= ref[v];
+               if (i >= 2) out.back().jitter = frameJitter(rest, before, last, now);
                before.swap(last);
-               last = posed;
+               last.swap(now);
              },
              progress);
   progress.end();

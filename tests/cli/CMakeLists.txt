@@ -193,7 +193,7 @@ isoskin_cli_test(compare_jitter_hold 0 ARGS compare default --clip bend --frames
                  STDOUT "\"max_jitter\": 0\\.0,[^}]*\"method\": \"lbs\"[^}]*}[^}]*\"max_jitter\": 0\\.0,[^}]*\"method\": \"dqs\"")
 isoskin_cli_test(compare_jitter_column 0 ARGS compare default --clip bend --frames 0:60:30 --methods lbs
                  STDOUT "jitter +max jit")
-isoskin_cli_test(compare_jitter_json 0 ARGS compare default --clip bend --frames 0:60:30 --methods lbs --json
+isoskin_cli_test(compare_jitter_json 0 ARGS compare default --clip bend --frames 0:60:30 --methods dqs --json
                  STDOUT "\"max_jitter\": 0\\.[0-9]*[1-9].*\"mean_jitter\"")
 isoskin_cli_test(compare_jitter_two_frames 0 ARGS compare default --clip bend --frames 0:1 --methods lbs --json
                  STDOUT "\"max_jitter\": null")

@@ -175,5 +175,35 @@ TEST(IsoTracker, SkinInContactKeepsItsOrderAtFineSteps) {
   EXPECT_GT(blendedPairs, 0u);
 }
 
+// A held pose keeps its skin: the fold reaches 165 degrees at frame 66 and holds after it. Each
+// frame of the hold corrected again from the last, vertices moved by up to 4% of the diagonal
+// every frame (skin a stage after the march had put across a contact surface went back onto it).
+// The hold gives back the skin and the records of the frame that reached the pose, whichever
+// way it is reached: along the clip, alone, or resumed from a cached frame of the hold.
+TEST(IsoTracker, AHeldFoldKeepsItsSkinAndRecords) {
+  const auto displacements = [](const ImplicitDeformer& d) {
+    std::vector<glm::vec3> out;
+    for (const Correction& c : d.lastCorrections())
+      out.push_back(c.displacement);
+    return out;
+  };
+  ImplicitDeformer along(arm().rig, arm().fields, trackingParams());
+  std::vector<glm::vec3> reached, held;
+  along.deformFrame(66, foldAt, reached);
+  const std::vector<glm::vec3> records = displacements(along);
+  for (int frame = 67; frame <= 70; ++frame) {
+    along.deformFrame(frame, foldAt, held);
+    EXPECT_EQ(held, reached) << frame;
+    EXPECT_EQ(displacements(along), records) << frame;
+  }
+  ImplicitDeformer alone(arm().rig, arm().fields, trackingParams());
+  alone.deformFrame(69, foldAt, held);  // frame 66 is not a checkpoint: it is shown for the hold
+  EXPECT_EQ(held, reached);
+  EXPECT_EQ(displacements(alone), records);
+  alone.deformFrame(72, foldAt, held);  // from frame 69's cached state and records
+  EXPECT_EQ(held, reached);
+  EXPECT_EQ(displacements(alone), records);
+}
+
 }  // namespace
 }  // namespace isoskin

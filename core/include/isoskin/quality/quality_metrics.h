@@ -103,12 +103,12 @@ QualityMetrics measureQuality(const QualityRest& rest, const std::vector<glm::ve
 std::vector<TrianglePair> newIntersectingPairs(const QualityRest& rest,
                                                const std::vector<glm::vec3>& posed);
 
-/// The jitter of three consecutive frames (positions as for measureQuality, `rest.vertexCount`
-/// each, frames evenly spaced): max over welded vertices of |x2 - 2 x1 + x0| over the rest
-/// bounding diagonal, the second difference. Skin in smooth motion has little (its acceleration
-/// times the frame step squared); skin that alternates between two positions while the pose
-/// holds has 4 times the half-distance between them, which a stateless method never does.
-/// Throws std::invalid_argument when a size does not match.
+/// The jitter of three consecutive frames (positions as for measureQuality, or displacements
+/// from a reference, `rest.vertexCount` each, frames evenly spaced): max over welded vertices of
+/// |x2 - 2 x1 + x0| over the rest bounding diagonal, the second difference. Skin in smooth motion
+/// has little (its acceleration times the frame step squared); skin that alternates between two
+/// positions while the pose holds has 4 times the half-distance between them, which a stateless
+/// method never does. Throws std::invalid_argument when a size does not match.
 double frameJitter(const QualityRest& rest, const std::vector<glm::vec3>& x0,
                    const std::vector<glm::vec3>& x1, const std::vector<glm::vec3>& x2);
 
@@ -132,10 +132,11 @@ struct QualitySummary {
 
 QualitySummary summariseQuality(const std::vector<QualityMetrics>& frames);
 
-/// Deforms each frame with `method` and measures it, the jitter from the frame's two before it
-/// in `frames` included; when `reference` is not null it deforms the same pose with it too and
-/// measures the displacement from it. Reports progress as
-/// "quality NAME" and throws Cancelled when asked to stop.
+/// Deforms each frame with `method` and measures it; when `reference` is not null it deforms
+/// the same pose with it too and measures the displacement from it. From the third frame on,
+/// the jitter over the frame and its two before it in `frames`: of the positions, or with a
+/// reference, of the displacement from it (the correction's, not the animation's acceleration).
+/// Reports progress as "quality NAME" and throws Cancelled when asked to stop.
 std::vector<QualityMetrics> measureSequence(const QualityRest& rest, const std::vector<int>& frames,
                                             const PoseAtFrame& poseAt, Deformer& method,
                                             Deformer* reference, Progress& progress = noProgress());
