@@ -33,3 +33,7 @@ isoskin_gui_test(isoskin_gui_tracking_test tracking_test.cpp tracking)
 # 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: the resident
 # memory after the first model grows by at most 50 MB.
 isoskin_gui_test(isoskin_gui_churn_test churn_test.cpp churn)
+# Mesa's llvmpipe rasterises in threads of its own, whose buffers (about 38 MB) come and go with
+# the timing of the renders: with them the heap in use at one point of the churn read 112 or 150
+# MB from run to run under load. Rasterising in the calling thread, it reads the same to 0.1 MB.
+set_tests_properties(gui.churn PROPERTIES ENVIRONMENT LP_NUM_THREADS=0)

@@ -9,7 +9,11 @@
 // -12 to +71 MB over 17 runs of one build (4 over 50), and the heap in use with the last model
 // open 74 to 117 MB: memory still held when the next model arrives stays held, by an amount
 // that depends on timing (without the cancelled re-bakes, 0 to 6 MB). With the pause, the heap's
-// growth over a round read 2.2 to 2.4 MB in 4 runs and the resident growth 3 to 33 MB.
+// growth over a round read 2.2 to 2.4 MB in 4 runs and the resident growth 3 to 33 MB; but run
+// beside other tests, 33 to 40 MB in some runs. That was Mesa llvmpipe's rasterising threads,
+// whose buffers (about 38 MB) were held or not depending on the timing of the renders: the CTest
+// runs this with LP_NUM_THREADS=0, and the heap at each model then reads the same to 0.1 MB run
+// after run (with the same model open a round apart: 74.2 then 73.7 MB, twice, under load).
 
 #include <algorithm>
 #include <cstdio>
