@@ -30,8 +30,9 @@ isoskin_gui_test(isoskin_gui_import_limits_test import_limits_test.cpp import_li
 # correction.mode = tracking in the viewport: the worker thread, the core's bytes, a jump back,
 # Cancel, playback.
 isoskin_gui_test(isoskin_gui_tracking_test tracking_test.cpp tracking)
-# 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: the resident
-# memory after the first model grows by at most 50 MB.
+# 30 shared models opened (some dropped) and 20 re-bakes started and cancelled: with the same
+# model open a round apart, the heap in use grows by at most 10 MB and the resident memory by at
+# most 50 MB.
 isoskin_gui_test(isoskin_gui_churn_test churn_test.cpp churn)
 # Mesa's llvmpipe rasterises in threads of its own, whose buffers (about 38 MB) come and go with
 # the timing of the renders: with them the heap in use at one point of the churn read 112 or 150
