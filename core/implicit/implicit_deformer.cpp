@@ -408,7 +408,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   std::vector<TrianglePair> crossing;  // what crosses after the fold relaxation, for the push
   const bool shown = !tracking || tracking->shown;
   const bool push = shown && c.intersectionGuard && c.crossingPushRounds > 0;
-  if (c.foldRelaxation)
+  if (c.foldRelaxation && !(tracking && tracking->between))
     foldRelaxation_->apply(skinning, c.foldSpan, c.foldRings, c.foldIterations, c.foldRounds,
                            stretchLimit, positions_, unfolded, push ? &crossing : nullptr);
   if (tracking && tracking->creaseNormals) {

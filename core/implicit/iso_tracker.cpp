@@ -135,7 +135,8 @@ bool IsoTracker::carryCrosses(const TrackingState& state, const std::vector<glm:
                             deformer_.params().tracking.splitShare * static_cast<double>(inContact);
 }
 
-void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool shown) {
+void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool shown,
+                      bool between) {
   const ImplicitSkinningParams& params = deformer_.params();
   // Along a clip, the pose this step starts from is the last step's end: its transforms are kept
   // (one of the two skinnings a step makes besides the correction's).
@@ -227,14 +228,15 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool s
   // crossed from 142.5 degrees on, where in 1.25-degree steps it was clean to 147.5.
   if (splits > 0 && crossings_ && carryCrosses(state, start, skinned)) {
     const Pose half = interpolatePose(state.pose, pose, 0.5);
-    step(state, half, splits - 1, false);
-    step(state, pose, splits - 1, shown);
+    step(state, half, splits - 1, false, true);
+    step(state, pose, splits - 1, shown, between);
     return;
   }
   const bool crease = params.tracking.rigidContacts && params.tracking.creaseCarry;
-  const TrackingStep tracking{
-      state.contacts, skinned, &state.positions, &tracked, crease ? &state.creaseNormals : nullptr,
-      shown};
+  TrackingStep tracking{state.contacts, skinned, &state.positions, &tracked};
+  tracking.creaseNormals = crease ? &state.creaseNormals : nullptr;
+  tracking.shown = shown;
+  tracking.between = between;
   deformer_.correct(after, start, state.shown, &tracking);
   state.contacts = deformer_.lastContacts();
   state.pose = pose;
@@ -255,7 +257,7 @@ void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progr
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
-         deformer_.params().tracking.maxSplits, shown && i == steps);
+         deformer_.params().tracking.maxSplits, shown && i == steps, i < steps);
   }
 }
 

@@ -239,18 +239,31 @@ TEST(IsoTracker, ASequenceStopsInsideAFrameWhenItsProgressAsks) {
 }
 
 TEST(IsoTracker, LargeStepsAreSubStepped) {
-  // One request from the bind pose straight to 165 degrees tracks through at least 17 steps of
-  // at most 10 degrees: the same as tracking those steps by hand.
+  // One request from the bind pose straight to 165 degrees tracks through 17 steps of at most 10
+  // degrees: the same as tracking those steps by hand, the 16 on the way without the fold
+  // relaxation (TrackingStep::between), and the pose asked for with it.
   ImplicitDeformer d(arm().rig, arm().fields, trackingParams());
   IsoTracker tracker(arm().rig, d);
+  ImplicitSkinningParams unrelaxed = trackingParams();
+  unrelaxed.correction.foldRelaxation = false;
+  ImplicitDeformer w(arm().rig, arm().fields, unrelaxed);
+  IsoTracker onTheWay(arm().rig, w);
   const Pose target = foldAt(66);
   TrackingState direct = tracker.bindState();
+  const size_t before = d.correctionCount();
   tracker.track(direct, target);
+  EXPECT_GE(d.correctionCount() - before, 17u);
   TrackingState byHand = tracker.bindState();
   const Pose from = byHand.pose;
-  for (int i = 1; i <= 17; ++i)
-    tracker.track(byHand, interpolatePose(from, target, i / 17.0));
+  for (int i = 1; i <= 16; ++i)
+    onTheWay.track(byHand, interpolatePose(from, target, i / 17.0));
+  tracker.track(byHand, target);
   EXPECT_TRUE(sameBytes(direct.positions, byHand.positions));
+  // All 17 with it is another skin.
+  TrackingState relaxed = tracker.bindState();
+  for (int i = 1; i <= 17; ++i)
+    tracker.track(relaxed, interpolatePose(from, target, i / 17.0));
+  EXPECT_FALSE(sameBytes(direct.positions, relaxed.positions));
 }
 
 TEST(IsoTracker, CountsOneCorrectionPerStep) {

@@ -134,6 +134,12 @@ struct TrackingStep {
   /// records) are skipped: `out`, lastCorrections and lastBase keep what they held, and what is
   /// carried and lastContacts are the same bytes as a shown step's.
   bool shown = true;
+  /// True for a step toward a pose between two the caller asked for (a sub-step of
+  /// tracking.max_step_degrees, or the first half of a split step): the fold relaxation is
+  /// skipped there, a third of a correction's time (the male's 6.1 ms of 19.9). The poses asked
+  /// for, and every frame on a clip's path, shown or not, have it, so which steps skip it depends
+  /// on the poses alone and the bytes stay the same whatever path reaches a frame.
+  bool between = false;
 };
 
 class ImplicitDeformer : public Deformer {

@@ -65,7 +65,8 @@ class IsoTracker {
 
   /// The rest shape at the bind pose (bindPose): where every path starts.
   TrackingState bindState() const;
-  /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees. Throws
+  /// Tracks `state` to `pose` in sub-steps of at most tracking.max_step_degrees, those on the
+  /// way without the fold relaxation (TrackingStep::between). Throws
   /// Cancelled when `progress` asks for a stop before a sub-step (`state` is then the last
   /// sub-step's, a valid start for another pose, its `shown` an earlier pose's).
   void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
@@ -114,8 +115,9 @@ class IsoTracker {
   /// tracking.split_share of the triangles in contact, and `splits` > 0: two half steps
   /// instead, each with splits - 1.
   /// `shown` false: the skin shown, TrackingState::shown, and the deformer's records are not
-  /// made (TrackingStep::shown), for a step nobody sees.
-  void step(TrackingState& state, const Pose& pose, int splits, bool shown);
+  /// made (TrackingStep::shown), for a step nobody sees. `between`: a step toward an
+  /// interpolated pose (TrackingStep::between).
+  void step(TrackingState& state, const Pose& pose, int splits, bool shown, bool between);
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
