@@ -46,6 +46,7 @@ add_library(isoskin_core
   implicit/contact_surface.cpp
   implicit/side_repair.cpp
   implicit/crossing_push.cpp
+  implicit/spike_smoothing.cpp
   implicit/arap_target.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp

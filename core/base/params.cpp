@@ -118,6 +118,8 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "crossing_push_rounds", p.correction.crossingPushRounds, Range<int>{0, 64});
   v("correction", "crossing_push_stretch", p.correction.crossingPushStretch,
     Range<double>{0.0, 1.0});
+  v("correction", "spike_rounds", p.correction.spikeRounds, Range<int>{0, 64});
+  v("correction", "spike_excess", p.correction.spikeExcess, Range<double>{0.0, 10.0});
   v("correction", "fold_relaxation", p.correction.foldRelaxation);
   v("correction", "fold_span", p.correction.foldSpan, Range<int>{1, 50});
   v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});

@@ -112,6 +112,7 @@ CorrectionSummary summariseCorrections(const std::vector<Correction>& correction
     s.unfolded += c.unfolded ? 1 : 0;
     s.repaired += c.repaired ? 1 : 0;
     s.pushed += c.pushed ? 1 : 0;
+    s.despiked += c.despiked ? 1 : 0;
   }
   const double n = double(corrections.size());
   s.meanMagnitude /= n;
@@ -150,8 +151,9 @@ std::string correctionSummaryText(const Rig& rig, const CorrectionFrame& frame,
                 "confidence: mean %.3f, below 1 at %zu vertices; taken back where skin crossed "
                 "skin: %zu vertices; smoothed out of a fold: %zu vertices; put back to their "
                 "side of a crease: %zu vertices; pushed back through skin they crossed: %zu "
-                "vertices\n",
-                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded, s.repaired, s.pushed);
+                "vertices; smoothed out of a spike: %zu vertices\n",
+                s.meanConfidence, s.partlyTrusted, s.guarded, s.unfolded, s.repaired, s.pushed,
+                s.despiked);
   out += line;
   if (top == 0) return out;
   std::vector<size_t> order(frame.corrections.size());
@@ -206,18 +208,19 @@ void writeCorrectionsCsv(const std::string& path, const Rig& rig, const Correcti
   std::ostream& out = file.stream();
   out << "vertex,welded,bone,rest_iso,base_x,base_y,base_z,final_x,final_y,final_z,dx,dy,dz,"
          "magnitude,relative,iterations,stop,residual,confidence,guarded,unfolded,repaired,"
-         "pushed\n";
+         "pushed,despiked\n";
   char row[512];
   for (size_t v = 0; v < frame.corrections.size(); ++v) {
     const Correction& c = frame.corrections[v];
     const glm::vec3 b = frame.base[v], f = b + c.displacement;
     std::snprintf(row, sizeof row,
                   "%zu,%u,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%."
-                  "9g,%.9g,%d,%d,%d,%d\n",
+                  "9g,%.9g,%d,%d,%d,%d,%d\n",
                   v, rig.welding.toWelded[v], bones[v].c_str(), frame.restIso[v], b.x, b.y, b.z,
                   f.x, f.y, f.z, c.displacement.x, c.displacement.y, c.displacement.z, c.magnitude,
                   c.magnitude / diagonal, int(c.iterations), stopReasonName(c.stop), c.residual,
-                  c.confidence, int(c.guarded), int(c.unfolded), int(c.repaired), int(c.pushed));
+                  c.confidence, int(c.guarded), int(c.unfolded), int(c.repaired), int(c.pushed),
+                  int(c.despiked));
     out << row;
   }
   file.commit();
@@ -243,7 +246,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                   {"guarded", s.guarded},
                   {"unfolded", s.unfolded},
                   {"repaired", s.repaired},
-                  {"pushed", s.pushed}};
+                  {"pushed", s.pushed},
+                  {"despiked", s.despiked}};
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r < kStopReasonCount; ++r)
     stops[stopReasonName(StopReason(r))] = s.stops[size_t(r)];
@@ -268,7 +272,8 @@ nlohmann::json correctionsJson(const Rig& rig, const CorrectionFrame& frame,
                     {"guarded", c.guarded},
                     {"unfolded", c.unfolded},
                     {"repaired", c.repaired},
-                    {"pushed", c.pushed}});
+                    {"pushed", c.pushed},
+                    {"despiked", c.despiked}});
   }
   j["vertices"] = std::move(rows);
   return j;

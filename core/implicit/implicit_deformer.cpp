@@ -14,6 +14,7 @@
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/implicit/side_repair.h"
+#include "isoskin/implicit/spike_smoothing.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -385,22 +386,23 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (c.intersectionGuard)
     intersectionGuard_->apply(tracking ? pinned : base, unbulged.empty() ? nullptr : &unbulged,
                               held, c.intersectionHalvings, stretchLimit, positions_, guarded);
-  if (c.volumeGuard && c.intersectionGuard) {
-    // What the guard took back was first the bulge, and with it the volume: the bulge goes out
-    // again from the contacts with the vertices the guard moved held too, so it grows where skin
-    // does not cross, and the guard takes back only what this second bulge makes cross. (The
-    // fold under tracking: volume 0.899 at 165 degrees, 0.993 with it.)
+  // The volume a stage took goes out again from the contacts, with the vertices it moved held
+  // too, so it grows where skin does not cross; the guard takes back what that makes cross.
+  auto bulgeAgain = [&](const std::vector<bool>& moved) {
     std::vector<bool> still(n);
     for (size_t w = 0; w < n; ++w)
-      still[w] = held[w] || guarded[w];
-    const std::vector<glm::dvec3> guardedPositions = positions_;
+      still[w] = held[w] || moved[w];
+    const std::vector<glm::dvec3> before = positions_;
     volumeGuard_->bulge(skinnedOrBase, still, c.volumeBulgeRings, positions_);
     std::vector<bool> again(n);
-    intersectionGuard_->apply(guardedPositions, nullptr, held, c.intersectionHalvings, stretchLimit,
+    intersectionGuard_->apply(before, nullptr, held, c.intersectionHalvings, stretchLimit,
                               positions_, again);
     for (size_t w = 0; w < n; ++w)
       guarded[w] = guarded[w] || again[w];
-  }
+  };
+  // What the guard took back was first the bulge, and with it the volume. (The fold under
+  // tracking: volume 0.899 at 165 degrees, 0.993 with the second bulge.)
+  if (c.volumeGuard && c.intersectionGuard) bulgeAgain(guarded);
   std::vector<bool> repaired(n), pushed(n);
   if (c.intersectionGuard)
     repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
@@ -435,6 +437,18 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (push)
     pushCrossingsApart(rest_, binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
                        positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
+  std::vector<bool> despiked(n);
+  if (shown && c.intersectionGuard && c.spikeRounds > 0) {
+    const std::vector<glm::dvec3> spiked = positions_;
+    if (smoothSpikes(binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
+                     positions_, guarded, despiked) > 0 &&
+        c.volumeGuard) {
+      std::vector<bool> moved(n);
+      for (size_t w = 0; w < n; ++w)
+        moved[w] = positions_[w] != spiked[w];
+      bulgeAgain(moved);
+    }
+  }
   contacts_.resize(n);
   for (size_t w = 0; w < n; ++w)
     contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);
@@ -471,6 +485,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     r.unfolded = unfolded[w];
     r.repaired = repaired[w];
     r.pushed = pushed[w];
+    r.despiked = despiked[w];
   }
 }
 

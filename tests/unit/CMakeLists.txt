@@ -34,6 +34,7 @@ add_executable(isoskin_unit_tests
   implicit/fold_relaxation_test.cpp
   implicit/intersection_guard_test.cpp
   implicit/side_repair_test.cpp
+  implicit/spike_smoothing_test.cpp
   implicit/crossing_push_test.cpp
   implicit/volume_guard_test.cpp
   implicit/field_composition_test.cpp

@@ -86,7 +86,7 @@ TEST(CorrectionReport, CsvAndJsonHoldOneRowPerVertex) {
   EXPECT_NE(last.find(",elbow,"), std::string::npos) << last;
   EXPECT_NE(last.find(",contact,"), std::string::npos) << last;
   EXPECT_NE(last.find(",0.5,0"), std::string::npos) << last;
-  EXPECT_EQ(header.substr(header.rfind(",")), ",pushed");
+  EXPECT_EQ(header.substr(header.rfind(",")), ",despiked");
 
   const nlohmann::json j = correctionsJson(rig, f, s, {{"model", "arm"}});
   EXPECT_EQ(j["model"], "arm");

@@ -140,7 +140,8 @@ TEST(IsoTracker, ACachedFrameAskedAgainComesBackWithItsRecords) {
     ASSERT_TRUE(a.displacement == b.displacement && a.iterations == b.iterations &&
                 a.stop == b.stop && a.residual == b.residual && a.confidence == b.confidence &&
                 a.contactBone == b.contactBone && a.guarded == b.guarded &&
-                a.unfolded == b.unfolded && a.repaired == b.repaired && a.pushed == b.pushed)
+                a.unfolded == b.unfolded && a.repaired == b.repaired && a.pushed == b.pushed &&
+                a.despiked == b.despiked)
         << v;
   }
   // Frame 19 is tracked, from frame 16's checkpoint.

@@ -41,8 +41,8 @@ void DiagnosticsDock::updateChart() {
   if (highlighted >= 0 && static_cast<size_t>(highlighted) < corrections.size()) {
     const Correction& c = corrections[static_cast<size_t>(highlighted)];
     pickLabel_->setText(
-        QString(
-            "vertex %1: |correction| %2, %3 steps, stop: %4, residual %5, confidence %6%7%8%9%10")
+        QString("vertex %1: |correction| %2, %3 steps, stop: %4, residual %5, confidence "
+                "%6%7%8%9%10%11")
             .arg(highlighted)
             .arg(static_cast<double>(c.magnitude), 0, 'g', 4)
             .arg(c.iterations)
@@ -52,7 +52,8 @@ void DiagnosticsDock::updateChart() {
             .arg(c.guarded ? ", taken back where skin crossed skin" : "")
             .arg(c.unfolded ? ", smoothed out of a fold" : "")
             .arg(c.repaired ? ", put back to its side of a crease" : "")
-            .arg(c.pushed ? ", pushed back through skin it crossed" : ""));
+            .arg(c.pushed ? ", pushed back through skin it crossed" : "")
+            .arg(c.despiked ? ", smoothed out of a spike" : ""));
   } else if (highlighted >= 0) {
     pickLabel_->setText(QString("vertex %1 (no correction for this method)").arg(highlighted));
   } else {

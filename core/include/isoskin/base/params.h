@@ -186,6 +186,16 @@ struct CorrectionParams {
   /// clip's mean edge target, 0 (no growth at all) left two thirds of one clip's crossings.
   int crossingPushRounds = 4;
   double crossingPushStretch = 0.02;
+  /// Rounds of the spike smoothing, after the crossing push (implicit/spike_smoothing.h; 0: off):
+  /// a corrected vertex with a one-ring edge distorted (|l / l0 - 1|) more than spike_excess
+  /// beyond the same edge in the base skinning takes its neighbours' mean correction where that
+  /// lowers its one-ring's distortion, the intersection guard takes back what that makes cross,
+  /// and the volume it took goes out again from the contacts. Both modes, the skin shown only
+  /// (tracking carries the skin before it). Over the quality table's 12 clips, 0.05 took the mean
+  /// edge distortion down on every clip, 0.1 less (horse Sleep under tracking 0.101 to 0.091 and
+  /// 0.092; core/implicit/README.md).
+  int spikeRounds = 4;
+  double spikeExcess = 0.05;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
   /// after the intersection guard. A fold: two triangles within fold_span edges of each other
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward

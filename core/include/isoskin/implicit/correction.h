@@ -64,6 +64,9 @@ struct Correction {
   /// The crossing push (crossing_push.h) moved it back through the plane of a triangle it
   /// crossed, to the side it was on at rest.
   bool pushed = false;
+  /// The spike smoothing (spike_smoothing.h) gave it its neighbours' mean correction: its own
+  /// had stretched or squeezed its edges far past the base skinning's.
+  bool despiked = false;
 };
 
 }  // namespace isoskin

@@ -41,6 +41,7 @@ struct CorrectionSummary {
   size_t unfolded = 0;                           ///< vertices with Correction::unfolded
   size_t repaired = 0;                           ///< vertices with Correction::repaired
   size_t pushed = 0;                             ///< vertices with Correction::pushed
+  size_t despiked = 0;                           ///< vertices with Correction::despiked
 };
 
 /// `diagonal` > 0: the rig's rest bounding diagonal.

@@ -7,8 +7,9 @@
 // of the march, a smoothing of the contact regions, and at the end the displacement from the
 // base scaled by the vertex's confidence and smoothed (displacement_smoothing.h), the volume
 // kept (volume_guard.h), skin kept from crossing skin (intersection_guard.h), skin that crosses
-// skin from past a crease put back on its side (side_repair.h) and folds of the skin through
-// itself smoothed apart (fold_relaxation.h).
+// skin from past a crease put back on its side (side_repair.h), folds of the skin through
+// itself smoothed apart (fold_relaxation.h), crossings parted (crossing_push.h) and spikes
+// smoothed (spike_smoothing.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
@@ -70,7 +71,12 @@
 //    one-ring's edges does not grow or stays within crossing_push_stretch of the base
 //    skinning's, and the guard takes back what that makes cross; rigid components never move.
 //    It parts what the fields cannot: skin they do not explain (confidence 0), sides they did
-//    not set apart at rest. In tracking mode the next step carries the skin before the push.
+//    not set apart at rest. In tracking mode the next step carries the skin before the push;
+//  - last of all (spike_smoothing.h), in up to spike_rounds rounds: a corrected vertex with a
+//    one-ring edge distorted more than spike_excess beyond the same edge of the base skinning,
+//    the tip of its spike, takes its neighbours' mean correction where that lowers its
+//    one-ring's distortion, the guard takes back what that makes cross, and the volume it took
+//    goes out again from the contacts; not carried either.
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
 // deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
