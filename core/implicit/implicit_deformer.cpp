@@ -386,23 +386,22 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   if (c.intersectionGuard)
     intersectionGuard_->apply(tracking ? pinned : base, unbulged.empty() ? nullptr : &unbulged,
                               held, c.intersectionHalvings, stretchLimit, positions_, guarded);
-  // The volume a stage took goes out again from the contacts, with the vertices it moved held
-  // too, so it grows where skin does not cross; the guard takes back what that makes cross.
-  auto bulgeAgain = [&](const std::vector<bool>& moved) {
+  if (c.volumeGuard && c.intersectionGuard) {
+    // What the guard took back was first the bulge, and with it the volume: the bulge goes out
+    // again from the contacts with the vertices the guard moved held too, so it grows where skin
+    // does not cross, and the guard takes back only what this second bulge makes cross. (The
+    // fold under tracking: volume 0.899 at 165 degrees, 0.993 with it.)
     std::vector<bool> still(n);
     for (size_t w = 0; w < n; ++w)
-      still[w] = held[w] || moved[w];
-    const std::vector<glm::dvec3> before = positions_;
+      still[w] = held[w] || guarded[w];
+    const std::vector<glm::dvec3> guardedPositions = positions_;
     volumeGuard_->bulge(skinnedOrBase, still, c.volumeBulgeRings, positions_);
     std::vector<bool> again(n);
-    intersectionGuard_->apply(before, nullptr, held, c.intersectionHalvings, stretchLimit,
+    intersectionGuard_->apply(guardedPositions, nullptr, held, c.intersectionHalvings, stretchLimit,
                               positions_, again);
     for (size_t w = 0; w < n; ++w)
       guarded[w] = guarded[w] || again[w];
-  };
-  // What the guard took back was first the bulge, and with it the volume. (The fold under
-  // tracking: volume 0.899 at 165 degrees, 0.993 with the second bulge.)
-  if (c.volumeGuard && c.intersectionGuard) bulgeAgain(guarded);
+  }
   std::vector<bool> repaired(n), pushed(n);
   if (c.intersectionGuard)
     repairSides(binding_, c, stretchLimit, threads_->local.local().eval, *intersectionGuard_, held,
@@ -439,14 +438,19 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
                        positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
   std::vector<bool> despiked(n);
   if (shown && c.intersectionGuard && c.spikeRounds > 0) {
+    // What the smoothing took of the volume goes back over the smoothed skin (the fold at 165
+    // degrees under tracking: 0.949 without it, 0.990 with it, against 0.991 unsmoothed).
     const std::vector<glm::dvec3> spiked = positions_;
     if (smoothSpikes(binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
                      positions_, guarded, despiked) > 0 &&
         c.volumeGuard) {
-      std::vector<bool> moved(n);
+      const std::vector<glm::dvec3> smoothed = positions_;
+      volumeGuard_->keep(spiked, held, positions_);
+      std::vector<bool> again(n);
+      intersectionGuard_->apply(smoothed, nullptr, held, c.intersectionHalvings, stretchLimit,
+                                positions_, again);
       for (size_t w = 0; w < n; ++w)
-        moved[w] = positions_[w] != spiked[w];
-      bulgeAgain(moved);
+        guarded[w] = guarded[w] || again[w];
     }
   }
   contacts_.resize(n);

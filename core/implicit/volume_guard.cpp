@@ -153,4 +153,32 @@ void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<b
       moveTowards(k, target[k], out, positions);
 }
 
+void VolumeGuard::keep(const std::vector<glm::dvec3>& before, const std::vector<bool>& held,
+                       std::vector<glm::dvec3>& positions) const {
+  checkSizes(before, held, positions);
+  std::vector<double> target(triangles_.size());
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    target[k] = signedVolume(triangles_[k], before);
+  const std::vector<double> deficit = deficits(target, positions);
+  if (!anyPositive(deficit)) return;
+  const size_t n = positions.size();
+  const std::vector<glm::dvec3> areaNormal = areaNormals(positions, deficit);
+  std::vector<double> moved(triangles_.size(), 0.0);
+  std::vector<size_t> count(triangles_.size(), 0);
+  std::vector<glm::dvec3> out(n, glm::dvec3(0.0));  // unit normals, then the offsets
+  for (size_t v = 0; v < n; ++v) {
+    const int k = component_[v];
+    const double len = glm::length(areaNormal[v]);
+    if (k < 0 || deficit[k] <= 0.0 || held[v] || positions[v] == before[v] || len == 0.0) continue;
+    out[v] = areaNormal[v] / len;
+    moved[k] += glm::length(positions[v] - before[v]);
+    ++count[k];
+  }
+  for (size_t v = 0; v < n; ++v)
+    if (component_[v] >= 0 && count[component_[v]] > 0)
+      out[v] *= moved[component_[v]] / static_cast<double>(count[component_[v]]);
+  for (size_t k = 0; k < triangles_.size(); ++k)
+    if (deficit[k] > 0.0 && count[k] > 0) moveTowards(k, target[k], out, positions);
+}
+
 }  // namespace isoskin

@@ -12,11 +12,10 @@ foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_id
   set_tests_properties(quality.${case} PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED"
                                                  TIMEOUT 600)
 endforeach()
-# The same targets in correction.mode = tracking, on the clips where tracking meets them
-# (core/implicit/README.md has the whole table; horse_Sleep misses), and no more pairs than the
-# stateless correction (--stateless-too).
-foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle cesium_man_walk
-        fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
+# The same targets in correction.mode = tracking, on every clip (core/implicit/README.md has the
+# whole table), and no more pairs than the stateless correction (--stateless-too).
+foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep
+        cesium_man_walk fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
   add_test(NAME quality.tracking.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.py
                    $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case} --params

@@ -42,6 +42,39 @@ std::vector<glm::dvec3> scaled(const RestMesh& m, double s) {
   return p;
 }
 
+TEST(VolumeGuard, GivesBackWhatASmoothingTookOverTheSmoothedSkin) {
+  // The smoothing took both poles 0.2 in (volume 4 h / 3 for poles at +-h): they go out along
+  // their normals by the mean of what they moved, and the equator, which did not move, stays.
+  const RestMesh m = octahedronAndTriangle();
+  const VolumeGuard guard(m);
+  const std::vector<glm::dvec3> before = scaled(m, 1.0);
+  std::vector<glm::dvec3> p = before;
+  p[4].z = 0.8;
+  p[5].z = -0.8;
+  p[7].x += 0.3;  // the open triangle has no volume to keep
+  const std::vector<glm::dvec3> smoothed = p;
+  guard.keep(before, std::vector<bool>(9, false), p);
+  EXPECT_NEAR(octahedronVolume(p), 4.0 / 3.0, 1e-9);
+  EXPECT_NEAR(glm::length(p[4] - glm::dvec3(0, 0, 1)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::length(p[5] - glm::dvec3(0, 0, -1)), 0.0, 1e-9);
+  for (size_t v : {0, 1, 2, 3, 6, 7, 8})
+    EXPECT_EQ(p[v], smoothed[v]) << v;
+
+  // A held pole stays; the other goes out by at most what it moved (t = 1), short of the volume.
+  p = smoothed;
+  std::vector<bool> held(9, false);
+  held[5] = true;
+  guard.keep(before, held, p);
+  EXPECT_NEAR(p[4].z, 1.0, 1e-9);
+  EXPECT_EQ(p[5], smoothed[5]);
+  EXPECT_NEAR(octahedronVolume(p), 2.0 / 3.0 * 1.8, 1e-9);
+
+  // Nothing lost, nothing moves.
+  p = before;
+  guard.keep(before, std::vector<bool>(9, false), p);
+  EXPECT_EQ(p, before);
+}
+
 TEST(VolumeGuard, GivesBackTheVolumeTheCorrectionTookAndNoMore) {
   const RestMesh m = octahedronAndTriangle();
   const VolumeGuard guard(m);

@@ -24,6 +24,8 @@ class RestEdges {
   double meanAround(size_t w, const std::vector<glm::dvec3>& positions) const;
   /// The distortion of one-ring entry k of w (neighbours().ids[k], k in w's row).
   double at(size_t w, uint32_t k, const std::vector<glm::dvec3>& positions) const;
+  /// The rest length of one-ring entry k (neighbours().ids[k]).
+  double restLength(uint32_t k) const { return length_[k]; }
   /// The largest over the whole mesh.
   double worst(const std::vector<glm::dvec3>& positions) const;
 

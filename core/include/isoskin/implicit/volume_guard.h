@@ -43,6 +43,13 @@ class VolumeGuard {
   /// apply(); rings <= 0: nothing.
   void bulge(const std::vector<glm::dvec3>& base, const std::vector<bool>& held, int rings,
              std::vector<glm::dvec3>& positions) const;
+  /// What a smoothing took of a closed component's volume goes back: for each closed component
+  /// below its volume at `before`, the vertices the smoothing moved (positions != before), not
+  /// `held`, move out along the unit normal of the smoothed skin by t times the mean distance
+  /// they moved, the one t in [0, 1] that brings the volume back (or t = 1). One offset for all
+  /// of them, so what was smoothed stays smooth. Same arrays as apply().
+  void keep(const std::vector<glm::dvec3>& before, const std::vector<bool>& held,
+            std::vector<glm::dvec3>& positions) const;
 
  private:
   std::vector<int> component_;                      // per welded vertex: closed component or -1
