@@ -438,14 +438,15 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
                        positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
   std::vector<bool> despiked(n);
   if (shown && c.intersectionGuard && c.spikeRounds > 0) {
-    // What the smoothing took of the volume goes back over the smoothed skin (the fold at 165
-    // degrees under tracking: 0.949 without it, 0.990 with it, against 0.991 unsmoothed).
+    // What the smoothing took of the volume goes back, spread smoothly over and around the
+    // smoothed skin (the fold at 165 degrees under tracking: 0.949 without it, 0.987 with it,
+    // against 0.991 unsmoothed; not spread and along the smoothed skin's normals, it rippled).
     const std::vector<glm::dvec3> spiked = positions_;
     if (smoothSpikes(binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
                      positions_, guarded, despiked) > 0 &&
         c.volumeGuard) {
       const std::vector<glm::dvec3> smoothed = positions_;
-      volumeGuard_->keep(spiked, held, positions_);
+      volumeGuard_->keep(spiked, skinnedOrBase, held, c.volumeBulgeRings, positions_);
       std::vector<bool> again(n);
       intersectionGuard_->apply(smoothed, nullptr, held, c.intersectionHalvings, stretchLimit,
                                 positions_, again);

@@ -153,7 +153,8 @@ void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<b
       moveTowards(k, target[k], out, positions);
 }
 
-void VolumeGuard::keep(const std::vector<glm::dvec3>& before, const std::vector<bool>& held,
+void VolumeGuard::keep(const std::vector<glm::dvec3>& before, const std::vector<glm::dvec3>& base,
+                       const std::vector<bool>& held, int rings,
                        std::vector<glm::dvec3>& positions) const {
   checkSizes(before, held, positions);
   std::vector<double> target(triangles_.size());
@@ -162,21 +163,41 @@ void VolumeGuard::keep(const std::vector<glm::dvec3>& before, const std::vector<
   const std::vector<double> deficit = deficits(target, positions);
   if (!anyPositive(deficit)) return;
   const size_t n = positions.size();
-  const std::vector<glm::dvec3> areaNormal = areaNormals(positions, deficit);
+  if (base.size() != n || neighbours_.vertexCount() != n)
+    throw std::invalid_argument("VolumeGuard::keep: one base position per welded vertex");
+  const std::vector<glm::dvec3> areaNormal = areaNormals(base, deficit);
   std::vector<double> moved(triangles_.size(), 0.0);
   std::vector<size_t> count(triangles_.size(), 0);
-  std::vector<glm::dvec3> out(n, glm::dvec3(0.0));  // unit normals, then the offsets
+  // g: 1 on the moved vertices, spread `rings` Jacobi rounds over the free skin around them.
+  std::vector<double> g(n, 0.0), next(n);
   for (size_t v = 0; v < n; ++v) {
     const int k = component_[v];
-    const double len = glm::length(areaNormal[v]);
-    if (k < 0 || deficit[k] <= 0.0 || held[v] || positions[v] == before[v] || len == 0.0) continue;
-    out[v] = areaNormal[v] / len;
+    if (k < 0 || deficit[k] <= 0.0 || positions[v] == before[v]) continue;
+    g[v] = 1.0;
     moved[k] += glm::length(positions[v] - before[v]);
     ++count[k];
   }
-  for (size_t v = 0; v < n; ++v)
-    if (component_[v] >= 0 && count[component_[v]] > 0)
-      out[v] *= moved[component_[v]] / static_cast<double>(count[component_[v]]);
+  for (int r = 0; r < rings; ++r) {
+    for (size_t v = 0; v < n; ++v) {
+      const uint32_t c = neighbours_.size(v);
+      if (g[v] == 1.0 || c == 0) {
+        next[v] = g[v];
+        continue;
+      }
+      double sum = 0.0;
+      for (uint32_t k = neighbours_.offsets[v]; k < neighbours_.offsets[v + 1]; ++k)
+        sum += g[neighbours_.ids[k]];
+      next[v] = sum / c;
+    }
+    g.swap(next);
+  }
+  std::vector<glm::dvec3> out(n, glm::dvec3(0.0));
+  for (size_t v = 0; v < n; ++v) {
+    const int k = component_[v];
+    const double len = glm::length(areaNormal[v]);
+    if (k < 0 || deficit[k] <= 0.0 || held[v] || count[k] == 0 || len == 0.0) continue;
+    out[v] = (g[v] * moved[k] / static_cast<double>(count[k]) / len) * areaNormal[v];
+  }
   for (size_t k = 0; k < triangles_.size(); ++k)
     if (deficit[k] > 0.0 && count[k] > 0) moveTowards(k, target[k], out, positions);
 }

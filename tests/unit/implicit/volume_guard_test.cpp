@@ -43,8 +43,9 @@ std::vector<glm::dvec3> scaled(const RestMesh& m, double s) {
 }
 
 TEST(VolumeGuard, GivesBackWhatASmoothingTookOverTheSmoothedSkin) {
-  // The smoothing took both poles 0.2 in (volume 4 h / 3 for poles at +-h): they go out along
-  // their normals by the mean of what they moved, and the equator, which did not move, stays.
+  // The smoothing took both poles 0.2 in (volume 4 h / 3 for poles at +-h). Not spread: they go
+  // out along their normals by the mean of what they moved, and the equator, which did not move,
+  // stays.
   const RestMesh m = octahedronAndTriangle();
   const VolumeGuard guard(m);
   const std::vector<glm::dvec3> before = scaled(m, 1.0);
@@ -53,7 +54,7 @@ TEST(VolumeGuard, GivesBackWhatASmoothingTookOverTheSmoothedSkin) {
   p[5].z = -0.8;
   p[7].x += 0.3;  // the open triangle has no volume to keep
   const std::vector<glm::dvec3> smoothed = p;
-  guard.keep(before, std::vector<bool>(9, false), p);
+  guard.keep(before, before, std::vector<bool>(9, false), 0, p);
   EXPECT_NEAR(octahedronVolume(p), 4.0 / 3.0, 1e-9);
   EXPECT_NEAR(glm::length(p[4] - glm::dvec3(0, 0, 1)), 0.0, 1e-9);
   EXPECT_NEAR(glm::length(p[5] - glm::dvec3(0, 0, -1)), 0.0, 1e-9);
@@ -64,14 +65,27 @@ TEST(VolumeGuard, GivesBackWhatASmoothingTookOverTheSmoothedSkin) {
   p = smoothed;
   std::vector<bool> held(9, false);
   held[5] = true;
-  guard.keep(before, held, p);
+  guard.keep(before, before, held, 0, p);
   EXPECT_NEAR(p[4].z, 1.0, 1e-9);
   EXPECT_EQ(p[5], smoothed[5]);
   EXPECT_NEAR(octahedronVolume(p), 2.0 / 3.0 * 1.8, 1e-9);
 
+  // Spread one ring: the equator, next to both poles, goes out by half as much as they do, along
+  // the base's normals (radially), and the volume comes back with less of it.
+  p = smoothed;
+  guard.keep(before, before, std::vector<bool>(9, false), 1, p);
+  EXPECT_NEAR(octahedronVolume(p), 4.0 / 3.0, 1e-9);
+  const double pole = p[4].z - smoothed[4].z;
+  EXPECT_GT(pole, 0.0);
+  EXPECT_LT(pole, 0.2);
+  for (size_t v : {0, 1, 2, 3}) {
+    EXPECT_NEAR(glm::length(p[v]) - 1.0, 0.5 * pole, 1e-9) << v;
+    EXPECT_NEAR(glm::length(glm::cross(p[v], before[v])), 0.0, 1e-12) << v;
+  }
+
   // Nothing lost, nothing moves.
   p = before;
-  guard.keep(before, std::vector<bool>(9, false), p);
+  guard.keep(before, before, std::vector<bool>(9, false), 1, p);
   EXPECT_EQ(p, before);
 }
 

@@ -191,9 +191,9 @@ struct CorrectionParams {
   /// beyond the same edge in the base skinning takes its neighbours' mean correction where that
   /// lowers its one-ring's distortion, the intersection guard takes back what that makes cross,
   /// and the volume it took goes out again from the contacts. Both modes, the skin shown only
-  /// (tracking carries the skin before it). Over the quality table's 12 clips, 0.05 took the mean
-  /// edge distortion down on every clip, 0.1 less (horse Sleep under tracking 0.101 to 0.091 and
-  /// 0.092; core/implicit/README.md).
+  /// (tracking carries the skin before it). On the quality table's 12 clips, 0.05 lowered the
+  /// mean edge distortion on every clip in both modes (horse Sleep under tracking 0.101 to
+  /// 0.090, its limit 0.092); 0.1 left Sleep at its limit (core/implicit/README.md).
   int spikeRounds = 4;
   double spikeExcess = 0.05;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),

@@ -44,12 +44,14 @@ class VolumeGuard {
   void bulge(const std::vector<glm::dvec3>& base, const std::vector<bool>& held, int rings,
              std::vector<glm::dvec3>& positions) const;
   /// What a smoothing took of a closed component's volume goes back: for each closed component
-  /// below its volume at `before`, the vertices the smoothing moved (positions != before), not
-  /// `held`, move out along the unit normal of the smoothed skin by t times the mean distance
-  /// they moved, the one t in [0, 1] that brings the volume back (or t = 1). One offset for all
-  /// of them, so what was smoothed stays smooth. Same arrays as apply().
-  void keep(const std::vector<glm::dvec3>& before, const std::vector<bool>& held,
-            std::vector<glm::dvec3>& positions) const;
+  /// below its volume at `before`, the skin moves out along the unit normals of `base` (the base
+  /// skinning, smooth where the correction may have creased the skin) by t g m, m the mean
+  /// distance the smoothing moved its vertices (positions != before), g 1 on those and spread
+  /// `rings` Jacobi rounds of one-ring means over the skin around them, `held` vertices
+  /// excepted, with the one t in [0, 1] that brings the volume back (or t = 1). So what was
+  /// smoothed stays smooth. Same arrays as apply().
+  void keep(const std::vector<glm::dvec3>& before, const std::vector<glm::dvec3>& base,
+            const std::vector<bool>& held, int rings, std::vector<glm::dvec3>& positions) const;
 
  private:
   std::vector<int> component_;                      // per welded vertex: closed component or -1
