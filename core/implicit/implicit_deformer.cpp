@@ -439,7 +439,7 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
   std::vector<bool> despiked(n);
   if (shown && c.intersectionGuard && c.spikeRounds > 0) {
     // What the smoothing took of the volume goes back, spread smoothly over and around the
-    // smoothed skin (the fold at 165 degrees under tracking: 0.949 without it, 0.987 with it,
+    // smoothed skin (the fold at 165 degrees under tracking: 0.949 without it, 0.986 with it,
     // against 0.991 unsmoothed; not spread and along the smoothed skin's normals, it rippled).
     const std::vector<glm::dvec3> spiked = positions_;
     if (smoothSpikes(binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,

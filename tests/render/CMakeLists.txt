@@ -94,10 +94,10 @@ isoskin_render_test(arm_fold150_dqs_tracking render THRESHOLD 0.005
                     --params ${PROJECT_SOURCE_DIR}/tests/quality/tracking.json --focus elbow
                     --view 0,-30 ${small})
 # The same at 165 degrees, where tracking falls short (core/implicit/LIMITS.md): DQS's forearm
-# lies inside the upper arm; tracking keeps the two apart along most of the arm, but the
-# contact has teeth along both its edges and the forearm's skin is wrinkled beside it (139
-# crossing pairs, the issue asks for at most 10). A baseline of the shortfall: an improvement
-# changes it and is looked at.
+# lies inside the upper arm; tracking keeps the two apart along most of the arm, the contact
+# line is smooth but for a few small teeth and the skin beside it is wavy (105 crossing pairs,
+# the issue asks for at most 10; before the spike smoothing the contact had teeth along both its
+# edges). A baseline of the shortfall: an improvement changes it and is looked at.
 isoskin_render_test(arm_fold165_dqs_tracking render THRESHOLD 0.005
                     ARGS default --clip fold --fps 33 --frame 66 --method dqs,implicit
                     --params ${PROJECT_SOURCE_DIR}/tests/quality/tracking.json --focus elbow
