@@ -17,9 +17,6 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
   const VertexRows& rows = edges.neighbours();
   if (rows.vertexCount() != n)
     throw std::invalid_argument("smoothSpikes: the guard is of another mesh");
-  // A vertex is tested again only where it or a neighbour moved: elsewhere the test would give
-  // what it gave the round before.
-  std::vector<bool> dirty(n, true);
   int round = 0;
   while (round < params.spikeRounds) {
     const std::vector<glm::dvec3> before = positions;
@@ -27,7 +24,7 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
     bool moved = false;
     for (size_t w = 0; w < n; ++w) {
       const uint32_t count = rows.size(w);
-      if (!dirty[w] || binding.rigid[w] || count == 0 || before[w] == base[w]) continue;
+      if (binding.rigid[w] || count == 0 || before[w] == base[w]) continue;
       double excess = 0.0;
       for (uint32_t k = rows.offsets[w]; k < rows.offsets[w + 1]; ++k)
         excess = std::max(excess, edges.at(w, k, before) - edges.at(w, k, base));
@@ -46,14 +43,9 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
     ++round;
     std::vector<bool> taken(n);
     guard.apply(before, nullptr, held, params.intersectionHalvings, stretchLimit, positions, taken);
-    std::fill(dirty.begin(), dirty.end(), false);
     for (size_t w = 0; w < n; ++w) {
       guarded[w] = guarded[w] || taken[w];
-      if (positions[w] == before[w]) continue;
-      smoothed[w] = true;
-      dirty[w] = true;
-      for (uint32_t k = rows.offsets[w]; k < rows.offsets[w + 1]; ++k)
-        dirty[rows.ids[k]] = true;
+      smoothed[w] = smoothed[w] || positions[w] != before[w];
     }
     if (positions == before) break;  // all taken back: another round would do the same
   }
