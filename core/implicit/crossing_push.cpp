@@ -93,13 +93,9 @@ int pushCrossingsApart(const std::vector<glm::dvec3>& rest, const SkinBinding& b
     }
     if (!moved) break;
     ++round;
-    std::vector<bool> taken(n);
-    guard.apply(before, nullptr, held, params.intersectionHalvings, stretchLimit, positions, taken);
-    for (size_t w = 0; w < n; ++w) {
-      guarded[w] = guarded[w] || taken[w];
-      pushed[w] = pushed[w] || positions[w] != before[w];
-    }
-    if (positions == before) break;  // all taken back: another round would do the same
+    if (!guard.keepRound(before, held, params.intersectionHalvings, stretchLimit, positions,
+                         guarded, &pushed))
+      break;
     pairs = guard.crossings().stillCrossing(pairs, before, positions);
   }
   return round;

@@ -17,6 +17,22 @@ IntersectionGuard::IntersectionGuard(const RestMesh& mesh, NewCrossings crossing
       bvh_(mesh.positions, mesh.triangles),
       crossings_(std::move(crossings)) {}
 
+bool IntersectionGuard::keepRound(const std::vector<glm::dvec3>& before,
+                                  const std::vector<bool>& held, int halvings, double stretchLimit,
+                                  std::vector<glm::dvec3>& positions, std::vector<bool>& guarded,
+                                  std::vector<bool>* moved) {
+  const size_t n = positions.size();
+  if (guarded.size() != n || (moved && moved->size() != n))
+    throw std::invalid_argument("IntersectionGuard::keepRound: one flag per welded vertex");
+  std::vector<bool> taken(n);
+  apply(before, nullptr, held, halvings, stretchLimit, positions, taken);
+  for (size_t w = 0; w < n; ++w) {
+    guarded[w] = guarded[w] || taken[w];
+    if (moved) (*moved)[w] = (*moved)[w] || positions[w] != before[w];
+  }
+  return positions != before;
+}
+
 std::vector<TrianglePair> IntersectionGuard::crossingPairs(const std::vector<glm::dvec3>& positions,
                                                            const std::vector<bool>* of) {
   std::vector<glm::vec3> now(positions.size());

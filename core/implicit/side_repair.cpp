@@ -60,11 +60,9 @@ int repairSides(const SkinBinding& binding, const CorrectionParams& params, doub
     }
     if (!moved) break;
     ++round;
-    std::vector<bool> taken(n);
-    guard.apply(before, nullptr, held, params.intersectionHalvings, stretchLimit, positions, taken);
-    for (size_t w = 0; w < n; ++w)
-      guarded[w] = guarded[w] || taken[w];
-    if (positions == before) break;  // all taken back: another round would do the same
+    if (!guard.keepRound(before, held, params.intersectionHalvings, stretchLimit, positions,
+                         guarded))
+      break;
   }
   for (size_t w = 0; w < n; ++w)
     repaired[w] = tried[w] && positions[w] == put[w];

@@ -41,13 +41,9 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
     }
     if (!moved) break;
     ++round;
-    std::vector<bool> taken(n);
-    guard.apply(before, nullptr, held, params.intersectionHalvings, stretchLimit, positions, taken);
-    for (size_t w = 0; w < n; ++w) {
-      guarded[w] = guarded[w] || taken[w];
-      smoothed[w] = smoothed[w] || positions[w] != before[w];
-    }
-    if (positions == before) break;  // all taken back: another round would do the same
+    if (!guard.keepRound(before, held, params.intersectionHalvings, stretchLimit, positions,
+                         guarded, &smoothed))
+      break;
   }
   return round;
 }

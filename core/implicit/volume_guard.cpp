@@ -50,6 +50,24 @@ std::vector<glm::dvec3> VolumeGuard::areaNormals(const std::vector<glm::dvec3>& 
   return areaNormal;
 }
 
+void VolumeGuard::spread(const std::vector<bool>& fixed, int rings, std::vector<double>& g) const {
+  std::vector<double> next(g.size());
+  for (int r = 0; r < rings; ++r) {
+    for (size_t v = 0; v < g.size(); ++v) {
+      const uint32_t count = neighbours_.size(v);
+      if (fixed[v] || count == 0) {
+        next[v] = g[v];
+        continue;
+      }
+      double sum = 0.0;
+      for (uint32_t k = neighbours_.offsets[v]; k < neighbours_.offsets[v + 1]; ++k)
+        sum += g[neighbours_.ids[k]];
+      next[v] = sum / count;
+    }
+    g.swap(next);
+  }
+}
+
 void VolumeGuard::moveTowards(size_t k, double target, const std::vector<glm::dvec3>& move,
                               std::vector<glm::dvec3>& positions) const {
   const std::vector<glm::uvec3>& tris = triangles_[k];
@@ -113,23 +131,10 @@ void VolumeGuard::bulge(const std::vector<glm::dvec3>& base, const std::vector<b
   const std::vector<glm::dvec3> areaNormal = areaNormals(base, deficit);
   // g: 1 on the contact vertices, spread `rings` Jacobi rounds of one-ring means over the rest,
   // so it falls smoothly to 0 `rings` rings out.
-  std::vector<double> g(n, 0.0), next(n);
+  std::vector<double> g(n, 0.0);
   for (size_t v = 0; v < n; ++v)
     if (held[v] && component_[v] >= 0 && deficit[component_[v]] > 0.0) g[v] = 1.0;
-  for (int r = 0; r < rings; ++r) {
-    for (size_t v = 0; v < n; ++v) {
-      const uint32_t count = neighbours_.size(v);
-      if (held[v] || count == 0) {
-        next[v] = g[v];
-        continue;
-      }
-      double sum = 0.0;
-      for (uint32_t k = neighbours_.offsets[v]; k < neighbours_.offsets[v + 1]; ++k)
-        sum += g[neighbours_.ids[k]];
-      next[v] = sum / count;
-    }
-    g.swap(next);
-  }
+  spread(held, rings, g);
   std::vector<glm::dvec3> out(n, glm::dvec3(0.0));  // g_v n_v, then b_v
   std::vector<double> contactLoss(triangles_.size(), 0.0), gain(triangles_.size(), 0.0);
   for (size_t v = 0; v < n; ++v) {
@@ -169,28 +174,17 @@ void VolumeGuard::keep(const std::vector<glm::dvec3>& before, const std::vector<
   std::vector<double> moved(triangles_.size(), 0.0);
   std::vector<size_t> count(triangles_.size(), 0);
   // g: 1 on the moved vertices, spread `rings` Jacobi rounds over the free skin around them.
-  std::vector<double> g(n, 0.0), next(n);
+  std::vector<double> g(n, 0.0);
+  std::vector<bool> source(n);
   for (size_t v = 0; v < n; ++v) {
     const int k = component_[v];
     if (k < 0 || deficit[k] <= 0.0 || positions[v] == before[v]) continue;
     g[v] = 1.0;
+    source[v] = true;
     moved[k] += glm::length(positions[v] - before[v]);
     ++count[k];
   }
-  for (int r = 0; r < rings; ++r) {
-    for (size_t v = 0; v < n; ++v) {
-      const uint32_t c = neighbours_.size(v);
-      if (g[v] == 1.0 || c == 0) {
-        next[v] = g[v];
-        continue;
-      }
-      double sum = 0.0;
-      for (uint32_t k = neighbours_.offsets[v]; k < neighbours_.offsets[v + 1]; ++k)
-        sum += g[neighbours_.ids[k]];
-      next[v] = sum / c;
-    }
-    g.swap(next);
-  }
+  spread(source, rings, g);
   std::vector<glm::dvec3> out(n, glm::dvec3(0.0));
   for (size_t v = 0; v < n; ++v) {
     const int k = component_[v];

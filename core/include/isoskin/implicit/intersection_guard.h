@@ -46,6 +46,15 @@ class IntersectionGuard {
             const std::vector<bool>& held, int halvings, double stretchLimit,
             std::vector<glm::dvec3>& positions, std::vector<bool>& guarded);
 
+  /// The end of a round of a stage that moves single vertices and may add no crossing (the side
+  /// repair, the crossing push, the spike smoothing): apply() against `before`, the positions
+  /// before the round (no last step), guarded[w] set for the vertices it moved and, with
+  /// `moved`, moved[w] for those the round leaves away from `before`. Returns false when it took
+  /// the whole round back: another round would do the same.
+  bool keepRound(const std::vector<glm::dvec3>& before, const std::vector<bool>& held, int halvings,
+                 double stretchLimit, std::vector<glm::dvec3>& positions,
+                 std::vector<bool>& guarded, std::vector<bool>* moved = nullptr);
+
   /// Per welded vertex of `positions` (posed, model frame): whether it is a corner of a pair
   /// of triangles that share no welded vertex and intersect at `positions` but not at rest;
   /// with `of` (one entry per vertex), only the pairs with a triangle of a vertex it marks.

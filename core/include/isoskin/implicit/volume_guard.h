@@ -67,6 +67,9 @@ class VolumeGuard {
   // with a positive deficit (smooth where the correction may have creased the skin).
   std::vector<glm::dvec3> areaNormals(const std::vector<glm::dvec3>& base,
                                       const std::vector<double>& deficit) const;
+  // `rings` Jacobi rounds of one-ring means of g (one entry per welded vertex) over the vertices
+  // not `fixed`, so g falls smoothly away from where it was set.
+  void spread(const std::vector<bool>& fixed, int rings, std::vector<double>& g) const;
   // Moves component k's vertices by t move, t in [0, 1] where its volume meets `target`
   // (t = 1 when it cannot; unchanged when already there).
   void moveTowards(size_t k, double target, const std::vector<glm::dvec3>& move,
