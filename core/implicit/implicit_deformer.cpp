@@ -447,11 +447,8 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
         c.volumeGuard) {
       const std::vector<glm::dvec3> smoothed = positions_;
       volumeGuard_->keep(spiked, skinnedOrBase, held, c.volumeBulgeRings, positions_);
-      std::vector<bool> again(n);
-      intersectionGuard_->apply(smoothed, nullptr, held, c.intersectionHalvings, stretchLimit,
-                                positions_, again);
-      for (size_t w = 0; w < n; ++w)
-        guarded[w] = guarded[w] || again[w];
+      intersectionGuard_->keepRound(smoothed, held, c.intersectionHalvings, stretchLimit,
+                                    positions_, guarded);
     }
   }
   contacts_.resize(n);
