@@ -17,6 +17,10 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
   const VertexRows& rows = edges.neighbours();
   if (rows.vertexCount() != n)
     throw std::invalid_argument("smoothSpikes: the guard is of another mesh");
+  std::vector<double> baseDistortion(rows.ids.size());  // per one-ring entry, fixed all rounds
+  for (size_t w = 0; w < n; ++w)
+    for (uint32_t k = rows.offsets[w]; k < rows.offsets[w + 1]; ++k)
+      baseDistortion[k] = edges.at(w, k, base);
   int round = 0;
   while (round < params.spikeRounds) {
     const std::vector<glm::dvec3> before = positions;
@@ -27,7 +31,7 @@ int smoothSpikes(const SkinBinding& binding, const CorrectionParams& params,
       if (binding.rigid[w] || count == 0 || before[w] == base[w]) continue;
       double excess = 0.0;
       for (uint32_t k = rows.offsets[w]; k < rows.offsets[w + 1]; ++k)
-        excess = std::max(excess, edges.at(w, k, before) - edges.at(w, k, base));
+        excess = std::max(excess, edges.at(w, k, before) - baseDistortion[k]);
       if (!(excess > params.spikeExcess)) continue;
       glm::dvec3 mean(0.0);
       for (uint32_t k = rows.offsets[w]; k < rows.offsets[w + 1]; ++k)
