@@ -121,8 +121,11 @@ class ExportTest : public QObject {
   }
 
   // The first mesh the viewport shows at `frame`.
+  // (Far from any skin when the frame is not tracked in time.)
   std::vector<glm::vec3> shownAt(int frame) {
     w->setFrame(frame);
+    if (!isoskin::test::waitForTracking(w->document()))
+      return std::vector<glm::vec3>(2594, glm::vec3(1e30f));
     return w->sceneInput().meshes.front().positions;
   }
 
@@ -324,9 +327,11 @@ class ExportTest : public QObject {
     auto* cancel = w->findChild<QPushButton*>("exportCancel");
     QVERIFY(cancel != nullptr);
     QVERIFY(cancel->isVisible());
-    // The viewport's own implicit deformer shows a frame meanwhile (the worker has its own).
+    // The viewport's own implicit deformer tracks a frame meanwhile (the worker has its own).
     w->setFrame(100);
+    QVERIFY(isoskin::test::waitForTracking(w->document()));
     QVERIFY(!w->corrections().empty());
+    QVERIFY(w->isExporting());
     cancel->click();
     QTRY_VERIFY_WITH_TIMEOUT(!done.isEmpty(), 120000);
     QCOMPARE(done.front().at(0).toBool(), false);

@@ -1,6 +1,6 @@
 #pragma once
 // What the GUI tests share: their work folder, showing and closing the window, waiting for an
-// import or a bake, and main().
+// import, a bake or the tracking of a frame, and main().
 
 #include <memory>
 
@@ -13,6 +13,7 @@
 
 #include "isoskin/ui/gui_app.h"
 #include "isoskin/ui/main_window.h"
+#include "isoskin/ui/rig_document.h"
 
 namespace isoskin::test {
 
@@ -55,6 +56,16 @@ inline bool waitForImport(ui::MainWindow& w, int ms = 60000) {
   while (w.isImporting() && t.elapsed() < ms)
     spy.wait(200);
   return !spy.isEmpty() && spy.last().at(0).toBool();
+}
+
+/// Waits up to `ms` for the document to have no frame left to track (correction.mode tracking,
+/// the default, tracks the implicit mesh in a worker thread); true then.
+inline bool waitForTracking(ui::RigDocument& doc, int ms = 120000) {
+  QElapsedTimer t;
+  t.start();
+  while (doc.isTracking() && t.elapsed() < ms)
+    QTest::qWait(20);
+  return !doc.isTracking();
 }
 
 }  // namespace isoskin::test

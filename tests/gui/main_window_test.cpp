@@ -79,6 +79,7 @@ class MainWindowTest : public QObject {
     w->setMethod("implicit");
     w->setClip(w->clips().indexOf("bend"));
     w->setFrame(w->frameCount() - 1);
+    QVERIFY(isoskin::test::waitForTracking(w->document()));
     w->selectBone(-1);
     w->highlightVertex(-1);
   }

@@ -19,19 +19,11 @@
 #include "isoskin/ui/rig_document.h"
 
 using isoskin::test::waitForBake;
+using isoskin::test::waitForTracking;
 using isoskin::ui::MainWindow;
 using isoskin::ui::RigDocument;
 
 namespace {
-
-// Waits up to `ms` for the document to have no frame left to track; true then.
-bool waitForTracking(RigDocument& doc, int ms = 120000) {
-  QElapsedTimer t;
-  t.start();
-  while (doc.isTracking() && t.elapsed() < ms)
-    QTest::qWait(20);
-  return !doc.isTracking();
-}
 
 bool sameBytes(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
@@ -51,13 +43,15 @@ class TrackingTest : public QObject {
     w->setMethod("implicit");
     auto* mode = w->findChild<QComboBox*>("correction");
     QVERIFY(mode != nullptr);
-    QCOMPARE(mode->currentText(), QString("stateless"));
-    mode->setCurrentIndex(mode->findText("tracking"));
-    // The dock applies a change after a short pause (a spin box's keystrokes are one change).
-    QTRY_VERIFY_WITH_TIMEOUT(w->params().correction.mode == isoskin::CorrectionMode::Tracking,
-                             5000);
-    QVERIFY(waitForBake(*w));  // the deformer is made again, the fields kept
-    QVERIFY(w->hasFields());
+    QCOMPARE(mode->currentText(), QString("tracking"));  // the default
+    // Stateless and back: the deformer is made again each time, the fields kept. The dock
+    // applies a change after a short pause (a spin box's keystrokes are one change).
+    for (const auto m : {isoskin::CorrectionMode::Stateless, isoskin::CorrectionMode::Tracking}) {
+      mode->setCurrentIndex(mode->findText(isoskin::correctionModeName(m)));
+      QTRY_VERIFY_WITH_TIMEOUT(w->params().correction.mode == m, 5000);
+      QVERIFY(waitForBake(*w));
+      QVERIFY(w->hasFields());
+    }
     w->setClip(w->clips().indexOf("fold"));
     QVERIFY(w->frameCount() > 40);
     QVERIFY(waitForTracking(w->document()));  // frame 0

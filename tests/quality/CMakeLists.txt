@@ -4,22 +4,23 @@
 # quality` runs them alone. To print the whole table:
 # `python3 tests/quality/quality_table.py build/release/app/isoskin-cli MODELS_DIR --jobs 2`.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep
-        cesium_man_walk fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
+set(cases male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep
+          cesium_man_walk fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
+# The default parameters (correction.mode tracking): the targets, and no more pairs than the
+# stateless correction (--stateless-too).
+foreach(case ${cases})
   add_test(NAME quality.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.py
-                   $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case})
+                   $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case} --stateless-too)
   set_tests_properties(quality.${case} PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED"
                                                  TIMEOUT 600)
 endforeach()
-# The same targets in correction.mode = tracking, on every clip (core/implicit/README.md has the
-# whole table), and no more pairs than the stateless correction (--stateless-too).
-foreach(case male_RunningJump male_Sitting male_Punch male_Death horse_lay_to_idle horse_Sleep
-        cesium_man_walk fox_Run mannequiny_run mannequiny_air_land robot_Punch robot_Sitting)
-  add_test(NAME quality.tracking.${case}
+# The same targets in correction.mode stateless (core/implicit/README.md has both tables).
+foreach(case ${cases})
+  add_test(NAME quality.stateless.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/quality_table.py
                    $<TARGET_FILE:isoskin-cli> ${ISOSKIN_MODELS_DIR} --case ${case} --params
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tracking.json --stateless-too)
-  set_tests_properties(quality.tracking.${case}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/stateless.json)
+  set_tests_properties(quality.stateless.${case}
                        PROPERTIES LABELS quality SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 600)
 endforeach()

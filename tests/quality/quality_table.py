@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The real-characters quality table (issue: implicit skinning that beats LBS, DQS and Delta Mush).
 
-For each clip, `isoskin-cli compare --json` with default parameters gives, per method (LBS, DQS,
+For each clip, `isoskin-cli compare --json` with default parameters (or --params) gives, per method (LBS, DQS,
 Delta Mush, implicit): mean new self-intersecting triangle pairs per frame, volume error, mean and
 max edge distortion. The volume error is read two ways, V the volume of the closed components: the
 mean over frames of |V/V0 - 1|, and (in brackets) |mean over frames of V/V0 - 1|. The targets for
@@ -14,9 +14,9 @@ implicit:
 usage: quality_table.py CLI MODELS_DIR [--case NAME] [--jobs N] [--params P.json] [--stateless-too]
   Without --case: prints the whole table (a row per clip, the misses at the end of each row).
   With --case NAME: checks that clip only and exits 1 when implicit misses a target (CTest).
-  --stateless-too: implicit is also measured with the default parameters (the stateless
-  correction), and more self-intersections than that is a miss too ("si>stateless"): what
-  correction.mode = tracking must not have.
+  --stateless-too: implicit is also measured with stateless.json (beside this script: the
+  stateless correction), and more self-intersections than that is a miss too ("si>stateless"):
+  what correction.mode = tracking, the default, must not have.
 Clips whose model is absent are skipped with a message.
 """
 import argparse
@@ -117,7 +117,8 @@ def main():
             return 2
         m, why = measure(a.cli, a.models, case, a.params)
         if m is not None and a.stateless_too:
-            s, why = measure(a.cli, a.models, case, None, ["implicit"])
+            stateless = os.path.join(os.path.dirname(os.path.abspath(__file__)), "stateless.json")
+            s, why = measure(a.cli, a.models, case, stateless, ["implicit"])
             if s is not None:
                 m["stateless"] = s["implicit"]
                 print(f"stateless: {cell(m['stateless'])}")

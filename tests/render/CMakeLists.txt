@@ -66,13 +66,19 @@ isoskin_render_test(cesium_man_walk_lbs render MODEL cesium_man/cesium_man.gltf
 isoskin_render_test(arm_bend120_elbow_focus render ARGS default ${bend} --method dqs
                     --focus elbow --view 60,20 --layers mesh,skeleton ${small})
 
-# Under the implicit deformer (the fields are baked at resolution 32 to stay cheap). A change of
-# the deformer's results changes these images: regenerate them as above and look at them.
+# Under the implicit deformer (the fields are baked at resolution 32 to stay cheap; the default
+# correction.mode, tracking, but for the one stateless image). A change of the deformer's results
+# changes these images: regenerate them as above and look at them.
 set(implicit --method implicit --resolution 32)
 isoskin_render_test(arm_rest_implicit render THRESHOLD 0.005
                     ARGS default ${implicit} --layers mesh,skeleton ${small})
 isoskin_render_test(arm_bend120_implicit render THRESHOLD 0.005
                     ARGS default ${bend} ${implicit} --layers mesh,skeleton ${small})
+# Stateless: the inner elbow bulges, where tracking's two skins slide up to the contact and
+# meet in a crease.
+isoskin_render_test(arm_bend120_implicit_stateless render THRESHOLD 0.005
+                    ARGS default ${bend} ${implicit} --layers mesh,skeleton ${small}
+                    --params ${PROJECT_SOURCE_DIR}/tests/quality/stateless.json)
 isoskin_render_test(arm_bend120_lbs_implicit render THRESHOLD 0.005
                     ARGS default ${bend} --method lbs,implicit --resolution 32 ${small})
 isoskin_render_test(arm_bend120_implicit_correction render THRESHOLD 0.005

@@ -127,15 +127,15 @@ TEST(Params, CompositionAndCorrectionRefusalsNameTheKey) {
 
 TEST(Params, CorrectionModeAndTracking) {
   const ImplicitSkinningParams d;
-  EXPECT_EQ(d.correction.mode, CorrectionMode::Stateless);  // documented default
+  EXPECT_EQ(d.correction.mode, CorrectionMode::Tracking);  // documented default
   EXPECT_EQ(d.tracking.maxStepDegrees, 10.0);
-  EXPECT_NE(paramsToJson(d).find("\"mode\": \"stateless\""), std::string::npos);
+  EXPECT_NE(paramsToJson(d).find("\"mode\": \"tracking\""), std::string::npos);
   const ImplicitSkinningParams t = paramsFromJson(
-      R"({"correction": {"mode": "tracking"}, "tracking": {"max_step_degrees": 5}})", "p.json");
-  EXPECT_EQ(t.correction.mode, CorrectionMode::Tracking);
+      R"({"correction": {"mode": "stateless"}, "tracking": {"max_step_degrees": 5}})", "p.json");
+  EXPECT_EQ(t.correction.mode, CorrectionMode::Stateless);
   EXPECT_EQ(t.tracking.maxStepDegrees, 5.0);
-  EXPECT_EQ(paramsFromJson(paramsToJson(t), "p.json").correction.mode, CorrectionMode::Tracking);
-  EXPECT_STREQ(correctionModeName(CorrectionMode::Tracking), "tracking");
+  EXPECT_EQ(paramsFromJson(paramsToJson(t), "p.json").correction.mode, CorrectionMode::Stateless);
+  EXPECT_STREQ(correctionModeName(CorrectionMode::Stateless), "stateless");
   const std::string bad = refusal(R"({"correction": {"mode": "history"}})");
   EXPECT_NE(bad.find("correction.mode"), std::string::npos);
   EXPECT_NE(bad.find("\"stateless\" or \"tracking\""), std::string::npos);

@@ -33,10 +33,17 @@ inline Pose foldAt(int frame) {
   return foldPose(frame, kFoldFps);
 }
 
-/// The default parameters in correction.mode = tracking.
+/// The default parameters in correction.mode = tracking (the default mode, said explicitly).
 inline ImplicitSkinningParams trackingParams() {
   ImplicitSkinningParams p;
   p.correction.mode = CorrectionMode::Tracking;
+  return p;
+}
+
+/// The default parameters in correction.mode = stateless (Vaillant et al. 2013).
+inline ImplicitSkinningParams statelessParams() {
+  ImplicitSkinningParams p;
+  p.correction.mode = CorrectionMode::Stateless;
   return p;
 }
 

@@ -40,8 +40,9 @@ TEST_P(ImplicitOnModels, FiniteBoundedAndAheadOfLbs) {
   const int clipIndex = rig.findClip(c.clip);
   ASSERT_GE(clipIndex, 0) << c.clip;
   const AnimationClip& clip = rig.clips[static_cast<size_t>(clipIndex)];
-  const ImplicitSkinningParams params;
-  ImplicitDeformer implicit(rig, fitAndBakeFields(rig, params), params);
+  const ImplicitSkinningParams params;  // the default: tracking
+  const BakedFields fields = fitAndBakeFields(rig, params);
+  ImplicitDeformer implicit(rig, fields, params);
   std::unique_ptr<Deformer> lbs = makeBaseDeformer(rig, "lbs");
 
   // Every second frame of the clip at 30 fps.
@@ -56,14 +57,19 @@ TEST_P(ImplicitOnModels, FiniteBoundedAndAheadOfLbs) {
       measureSequence(rest, frames, poseAt, implicit, lbs.get());
   const QualitySummary mImp = summariseQuality(perFrame);
 
-  // measureSequence has deformed the last frame: its output must be finite.
+  // measureSequence has tracked the last frame (given back from the cache): it must be finite.
   std::vector<glm::vec3> out;
-  implicit.deform(poseAt(frames.back()), out);
+  implicit.deformFrame(frames.back(), poseAt, out);
   for (const glm::vec3& p : out)
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
-  // Do no harm (intersection_guard.h): nothing crosses that the base skinning does not cross.
+  // Do no harm (intersection_guard.h): in stateless mode nothing crosses that the base skinning
+  // does not cross (under tracking the rule is against the carried start, not the base).
+  ImplicitSkinningParams statelessParams = params;
+  statelessParams.correction.mode = CorrectionMode::Stateless;
+  ImplicitDeformer stateless(rig, fields, statelessParams);
+  stateless.deform(poseAt(frames.back()), out);
   const std::vector<TrianglePair> corrected = newIntersectingPairs(rest, out);
-  const std::vector<TrianglePair> base = newIntersectingPairs(rest, implicit.lastBase());
+  const std::vector<TrianglePair> base = newIntersectingPairs(rest, stateless.lastBase());
   EXPECT_TRUE(std::includes(base.begin(), base.end(), corrected.begin(), corrected.end()))
       << corrected.size() << " pairs cross after the correction, " << base.size() << " before";
 

@@ -14,13 +14,14 @@ namespace {
 using test::arm;
 using test::foldAt;
 using test::foldPose;
+using test::statelessParams;
 using test::trackingParams;
 
 // What tracking reaches on the fold: no pair up to 150 degrees (the target), where
 // stateless has them from 135 on (core/implicit/README.md has the whole table; its target at 165
 // degrees, 10 pairs at most, is not met, so it is not asserted).
 TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
-  ImplicitDeformer stateless(arm().rig, arm().fields, ImplicitSkinningParams{});
+  ImplicitDeformer stateless(arm().rig, arm().fields, statelessParams());
   ImplicitDeformer tracked(arm().rig, arm().fields, trackingParams());
   std::vector<glm::vec3> s, t;
   for (const int frame : {36, 48, 54, 56, 60}) {  // 90, 120, 135, 140 and 150 degrees

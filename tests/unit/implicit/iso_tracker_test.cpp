@@ -22,6 +22,7 @@ namespace {
 
 using test::arm;
 using test::foldAt;
+using test::statelessParams;
 using test::trackingParams;
 
 bool sameBytes(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
@@ -60,7 +61,7 @@ TEST(IsoTracker, AFrameIsTheSameAloneAsInItsSequence) {
     }
   }
   // The history matters: frame 24 tracked along the clip is not the stateless frame 24.
-  ImplicitDeformer stateless(arm().rig, arm().fields, ImplicitSkinningParams{});
+  ImplicitDeformer stateless(arm().rig, arm().fields, statelessParams());
   std::vector<glm::vec3> s;
   stateless.deformFrame(24, foldAt, s);
   EXPECT_FALSE(sameBytes(s, sequence[24]));
@@ -269,8 +270,7 @@ TEST(IsoTracker, LargeStepsAreSubStepped) {
 
 TEST(IsoTracker, CountsOneCorrectionPerStep) {
   // Stateless: one a pose. Tracking from the bind pose to 25 degrees: ceil(25 / 10) sub-steps.
-  ImplicitSkinningParams stateless;
-  ImplicitDeformer s(arm().rig, arm().fields, stateless);
+  ImplicitDeformer s(arm().rig, arm().fields, statelessParams());
   std::vector<glm::vec3> out;
   s.deform(foldAt(10), out);
   s.deform(foldAt(20), out);

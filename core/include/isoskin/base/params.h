@@ -85,8 +85,8 @@ enum class BaseMethod {
 
 /// Where each frame's correction starts (implicit/iso_tracker.h, core/implicit/README.md).
 enum class CorrectionMode {
-  Stateless,  ///< every frame from the base skinning (Vaillant et al. 2013; default)
-  Tracking,   ///< from the previous frame's corrected skin carried to the new pose (2014)
+  Stateless,  ///< every frame from the base skinning (Vaillant et al. 2013)
+  Tracking,   ///< from the previous frame's corrected skin carried to the new pose (2014; default)
 };
 
 /// What the tangential relaxation between the rounds of the march pulls a vertex toward.
@@ -99,7 +99,9 @@ enum class RelaxationTarget {
 struct CorrectionParams {
   /// stateless: a frame depends on its pose alone; tracking: on the path of poses that led to
   /// it (the clip's frames from 0, or the bind pose for a lone pose), see TrackingParams.
-  CorrectionMode mode = CorrectionMode::Stateless;
+  /// Tracking is the default: on every clip of the quality table it has fewer
+  /// self-intersections than stateless (core/implicit/README.md "Characters").
+  CorrectionMode mode = CorrectionMode::Tracking;
   BaseMethod base = BaseMethod::Dqs;
   /// Step of the march p += sigma (iso - f) grad f / |grad f|^2.
   double sigma = 0.35;
