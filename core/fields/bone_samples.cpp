@@ -60,9 +60,12 @@ std::vector<BoneSamples> selectSamples(const Rig& rig, const SamplingParams& par
     if (bone.vertices >= kMinBoneVertices) {
       hasField[static_cast<size_t>(bone.joint)] = true;
     } else {
+      const bool one = bone.vertices == 1;
       warnings.push_back("bone '" + rig.joints[static_cast<size_t>(bone.joint)].name +
                          "' dominates only " + std::to_string(bone.vertices) +
-                         " vertices: it gets no field; they are corrected by the other fields");
+                         (one ? " vertex: it gets no field; that vertex is"
+                              : " vertices: it gets no field; they are") +
+                         " corrected by the other fields");
     }
   }
   std::vector<std::vector<uint32_t>> members(rig.joints.size());
