@@ -262,9 +262,11 @@ add_test(NAME cli.gltf_validator_setup
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/setup_gltf_validator.cmake)
 set_tests_properties(cli.gltf_validator_setup PROPERTIES LABELS cli FIXTURES_SETUP gltf_validator
                      SKIP_REGULAR_EXPRESSION "SKIPPED" TIMEOUT 400)
+# (Under tracking, the default, every frame up to the last one exported is tracked: the male's
+# Sitting is exported to frame 60 of its 250, which keeps the ASan stage's time.)
 set(export_cases
   "arm|default|bend|0:60:10|glb" "cesium_man|cesium_man/cesium_man.gltf|0||gltf"
-  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:250:10|glb"
+  "fox|fox/Fox.glb|Run|0:34:3|glb" "male|quaternius_smooth_male/Smooth_Male_Casual.fbx|7|0:60:10|glb"
   "no_clip|pab_generic_man/arnaud.fbx|||glb")
 foreach(case IN LISTS export_cases)
   string(REPLACE "|" ";" parts "${case}")
