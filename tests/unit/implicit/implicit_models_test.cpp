@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_fixture.h"
 #include "isoskin/fields/fit_and_bake.h"
 #include "isoskin/implicit/implicit_deformer.h"
 #include "isoskin/implicit/iso_tracker.h"
@@ -64,9 +65,7 @@ TEST_P(ImplicitOnModels, FiniteBoundedAndAheadOfLbs) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
   // Do no harm (intersection_guard.h): in stateless mode nothing crosses that the base skinning
   // does not cross (under tracking the rule is against the carried start, not the base).
-  ImplicitSkinningParams statelessParams = params;
-  statelessParams.correction.mode = CorrectionMode::Stateless;
-  ImplicitDeformer stateless(rig, fields, statelessParams);
+  ImplicitDeformer stateless(rig, fields, test::statelessParams());
   stateless.deform(poseAt(frames.back()), out);
   const std::vector<TrianglePair> corrected = newIntersectingPairs(rest, out);
   const std::vector<TrianglePair> base = newIntersectingPairs(rest, stateless.lastBase());

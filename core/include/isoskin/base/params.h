@@ -100,7 +100,7 @@ struct CorrectionParams {
   /// stateless: a frame depends on its pose alone; tracking: on the path of poses that led to
   /// it (the clip's frames from 0, or the bind pose for a lone pose), see TrackingParams.
   /// Tracking is the default: on every clip of the quality table it has fewer
-  /// self-intersections than stateless (core/implicit/README.md "Characters").
+  /// self-intersections than stateless (core/implicit/README.md, "The real characters").
   CorrectionMode mode = CorrectionMode::Tracking;
   BaseMethod base = BaseMethod::Dqs;
   /// Step of the march p += sigma (iso - f) grad f / |grad f|^2.
