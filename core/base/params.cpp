@@ -127,6 +127,7 @@ void visitParams(Params& p, Visitor&& v) {
   v("correction", "fold_rounds", p.correction.foldRounds, Range<int>{0, 20});
   v("correction", "max_stretch", p.correction.maxStretch, Range<double>{1.0, 100.0});
   v("tracking", "max_step_degrees", p.tracking.maxStepDegrees, Range<double>{0.1, 90.0});
+  v("tracking", "bind_step_degrees", p.tracking.bindStepDegrees, Range<double>{0.1, 90.0});
   v("tracking", "rest_blend_degrees", p.tracking.restBlendDegrees, Range<double>{0.0, 180.0});
   v("tracking", "side_lead", p.tracking.sideLead, Range<double>{0.0, 1.0});
   v("tracking", "rigid_contacts", p.tracking.rigidContacts);

@@ -246,13 +246,13 @@ void IsoTracker::step(TrackingState& state, const Pose& pose, int splits, bool s
 }
 
 void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progress) {
-  trackTo(state, pose, progress, true);
+  trackTo(state, pose, progress, true, deformer_.params().tracking.maxStepDegrees);
 }
 
-void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown) {
+void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown,
+                         double maxStepDegrees) {
   const double turn = largestTurnDegrees(state.pose, pose);
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil(turn / deformer_.params().tracking.maxStepDegrees)));
+  const int steps = std::max(1, static_cast<int>(std::ceil(turn / maxStepDegrees)));
   const Pose from = state.pose;
   for (int i = 1; i <= steps; ++i) {
     if (progress.wasInterrupted()) throw Cancelled();
@@ -263,7 +263,7 @@ void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progr
 
 void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress) {
   TrackingState state = bindState();
-  track(state, pose, progress);
+  trackTo(state, pose, progress, true, deformer_.params().tracking.bindStepDegrees);
   out = std::move(state.shown);
 }
 
@@ -351,7 +351,9 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
       }
     } else {
       // The frame before a hold is shown: the hold gives back its skin and records.
-      trackTo(state, pose, progress, kept || (f < frame && samePose(pose, after)));
+      const TrackingParams& tracking = deformer_.params().tracking;
+      trackTo(state, pose, progress, kept || (f < frame && samePose(pose, after)),
+              f == 0 ? tracking.bindStepDegrees : tracking.maxStepDegrees);
     }
     pose = std::move(after);
     if (kept)

@@ -129,11 +129,15 @@ TEST(Params, CorrectionModeAndTracking) {
   const ImplicitSkinningParams d;
   EXPECT_EQ(d.correction.mode, CorrectionMode::Tracking);  // documented default
   EXPECT_EQ(d.tracking.maxStepDegrees, 10.0);
+  EXPECT_EQ(d.tracking.bindStepDegrees, 2.5);
   EXPECT_NE(paramsToJson(d).find("\"mode\": \"tracking\""), std::string::npos);
   const ImplicitSkinningParams t = paramsFromJson(
-      R"({"correction": {"mode": "stateless"}, "tracking": {"max_step_degrees": 5}})", "p.json");
+      R"({"correction": {"mode": "stateless"},
+          "tracking": {"max_step_degrees": 5, "bind_step_degrees": 1}})",
+      "p.json");
   EXPECT_EQ(t.correction.mode, CorrectionMode::Stateless);
   EXPECT_EQ(t.tracking.maxStepDegrees, 5.0);
+  EXPECT_EQ(t.tracking.bindStepDegrees, 1.0);
   EXPECT_EQ(paramsFromJson(paramsToJson(t), "p.json").correction.mode, CorrectionMode::Stateless);
   EXPECT_STREQ(correctionModeName(CorrectionMode::Stateless), "stateless");
   const std::string bad = refusal(R"({"correction": {"mode": "history"}})");
@@ -141,6 +145,9 @@ TEST(Params, CorrectionModeAndTracking) {
   EXPECT_NE(bad.find("\"stateless\" or \"tracking\""), std::string::npos);
   EXPECT_NE(refusal(R"({"tracking": {"max_step_degrees": 0}})").find("tracking.max_step_degrees"),
             std::string::npos);
+  EXPECT_NE(
+      refusal(R"({"tracking": {"bind_step_degrees": 91}})").find("tracking.bind_step_degrees"),
+      std::string::npos);
   EXPECT_NE(
       refusal(R"({"tracking": {"rest_blend_degrees": -1}})").find("tracking.rest_blend_degrees"),
       std::string::npos);

@@ -41,6 +41,32 @@ TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
   }
 }
 
+// A lone pose (--rotate, a posing slider) is tracked from the bind pose in sub-steps of
+// tracking.bind_step_degrees (2.5, the fold clip's frame step): the arm bent alone to any angle
+// from 130 to 155 degrees (every 2.5) has no pair, as along the clip. In the 10-degree steps of
+// a clip's frames it kept 27 at 147.5 degrees and 28 at 152.5 (core/implicit/LIMITS.md, "A
+// lone pose").
+TEST(IsoTracker, ALonePoseIsTrackedInTheClipsSteps) {
+  ImplicitSkinningParams coarse = trackingParams();
+  coarse.tracking.bindStepDegrees = 10.0;
+  ImplicitDeformer fine(arm().rig, arm().fields, trackingParams());
+  ImplicitDeformer tenDegrees(arm().rig, arm().fields, coarse);
+  std::vector<glm::vec3> f, t;
+  size_t coarsePairs = 0;
+  for (const int frame : {59, 61}) {  // 147.5 and 152.5 degrees
+    fine.deform(foldAt(frame), f);
+    tenDegrees.deform(foldAt(frame), t);
+    const QualityMetrics mf = measureQuality(arm().rest, f, {});
+    const size_t pt = measureQuality(arm().rest, t, {}).selfIntersections;
+    std::printf("%5.1f deg alone: %zu pairs, volume %.4f (%zu in 10-degree steps)\n", 2.5 * frame,
+                mf.selfIntersections, *mf.volumeRatio, pt);
+    EXPECT_EQ(mf.selfIntersections, 0u) << frame;
+    EXPECT_NEAR(*mf.volumeRatio, 1.0, 0.02) << frame;
+    coarsePairs += pt;
+  }
+  EXPECT_GT(coarsePairs, 0u);
+}
+
 // Two things keep the fold apart to 150 degrees in 2.5-degree steps, and each does alone: the
 // crease carry (tracking.crease_carry), and the split steps (tracking.max_splits, the default 2),
 // where a step whose carry makes two sheets of skin pressed into each other cross (and neither

@@ -269,7 +269,9 @@ TEST(IsoTracker, LargeStepsAreSubStepped) {
 }
 
 TEST(IsoTracker, CountsOneCorrectionPerStep) {
-  // Stateless: one a pose. Tracking from the bind pose to 25 degrees: ceil(25 / 10) sub-steps.
+  // Stateless: one a pose. Tracking a lone pose from the bind pose to 25 degrees: ceil(25 / 2.5)
+  // sub-steps (tracking.bind_step_degrees); the same change from a state, ceil(25 / 10)
+  // (tracking.max_step_degrees).
   ImplicitDeformer s(arm().rig, arm().fields, statelessParams());
   std::vector<glm::vec3> out;
   s.deform(foldAt(10), out);
@@ -277,7 +279,11 @@ TEST(IsoTracker, CountsOneCorrectionPerStep) {
   EXPECT_EQ(s.correctionCount(), 2u);
   ImplicitDeformer t(arm().rig, arm().fields, trackingParams());
   t.deform(foldAt(10), out);
-  EXPECT_EQ(t.correctionCount(), 3u);
+  EXPECT_EQ(t.correctionCount(), 10u);
+  IsoTracker tracker(arm().rig, t);
+  TrackingState state = tracker.bindState();
+  tracker.track(state, foldAt(10));
+  EXPECT_EQ(t.correctionCount(), 13u);
 }
 
 TEST(IsoTracker, ReturnsToRestAfterTheFold) {

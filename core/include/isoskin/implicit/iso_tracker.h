@@ -13,7 +13,8 @@
 // blended toward the stateless start where its own bones are near their bind angles
 // (tracking.rest_blend_degrees: the way back to the rest shape), and corrected by
 // ImplicitDeformer::correct with the previous contacts. A pose change where a node turns more than
-// tracking.max_step_degrees goes in equal interpolated steps, and a step whose carry takes skin in
+// tracking.max_step_degrees (from the bind pose: tracking.bind_step_degrees) goes in equal
+// interpolated steps, and a step whose carry takes skin in
 // contact across other skin pressed into it is halved (tracking.max_splits, tracking.split_share).
 //
 // Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
@@ -71,14 +72,16 @@ class IsoTracker {
   /// sub-step's, a valid start for another pose, its `shown` an earlier pose's).
   void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
 
-  /// `pose` tracked from the bind state (no cache: a posing slider gets the same skin however
-  /// it was dragged); `out` is the skin shown (TrackingState::shown), here and in deformFrame.
+  /// `pose` tracked from the bind state in sub-steps of at most tracking.bind_step_degrees (no
+  /// cache: a posing slider gets the same skin however it was dragged); `out` is the skin shown
+  /// (TrackingState::shown), here and in deformFrame.
   void deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress = noProgress());
-  /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (frames
-  /// below 0: from the bind pose straight to it), resuming from the cache. `progress` gets the
-  /// percentage of the frames to track; a stop it asks for throws Cancelled between sub-steps,
-  /// and the states cached on the way stay (a later call of the same sequence resumes there).
-  /// A cached frame asked again is given back with its records, tracking nothing.
+  /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (to frame
+  /// 0 as `deform` does; frames below 0: from the bind pose straight to it), resuming from the
+  /// cache. `progress` gets the percentage of the frames to track; a stop it asks for throws
+  /// Cancelled between sub-steps, and the states cached on the way stay (a later call of the same
+  /// sequence resumes there). A cached frame asked again is given back with its records, tracking
+  /// nothing.
   void deformFrame(int frame, const PoseAtFrame& poseAt, std::vector<glm::vec3>& out,
                    Progress& progress = noProgress());
   /// deformFrame for each of `frames` in order (Deformer::deformFrames), the sequence hashed
@@ -121,9 +124,11 @@ class IsoTracker {
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
-  /// track, making the skin shown only when `shown` (then `state.shown` is the pose's; else it
+  /// track in sub-steps of at most `maxStepDegrees` (tracking.bind_step_degrees from the bind
+  /// state), making the skin shown only when `shown` (then `state.shown` is the pose's; else it
   /// keeps an earlier step's, and only `positions` and `contacts` move on).
-  void trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown);
+  void trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown,
+               double maxStepDegrees);
   /// Keeps `frame` in the cache besides the checkpoints, in place of the one kept before.
   void keepLast(int frame);
 
