@@ -250,12 +250,14 @@ void IsoTracker::track(TrackingState& state, const Pose& pose, Progress& progres
 }
 
 void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown,
-                         double maxStepDegrees) {
+                         double maxStepDegrees, int percentFrom, int percentTo) {
   const double turn = largestTurnDegrees(state.pose, pose);
   const int steps = std::max(1, static_cast<int>(std::ceil(turn / maxStepDegrees)));
   const Pose from = state.pose;
   for (int i = 1; i <= steps; ++i) {
-    if (progress.wasInterrupted()) throw Cancelled();
+    const int percent =
+        percentFrom < 0 ? -1 : percentFrom + (percentTo - percentFrom) * (i - 1) / steps;
+    if (progress.wasInterrupted(percent)) throw Cancelled();
     step(state, i == steps ? pose : interpolatePose(from, pose, double(i) / steps),
          deformer_.params().tracking.maxSplits, shown && i == steps, i < steps);
   }
@@ -263,7 +265,7 @@ void IsoTracker::trackTo(TrackingState& state, const Pose& pose, Progress& progr
 
 void IsoTracker::deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress) {
   TrackingState state = bindState();
-  trackTo(state, pose, progress, true, deformer_.params().tracking.bindStepDegrees);
+  trackTo(state, pose, progress, true, deformer_.params().tracking.bindStepDegrees, 0, 100);
   out = std::move(state.shown);
 }
 
@@ -336,7 +338,11 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
   }
   Pose pose = poseAt(done + 1);
   for (int f = done + 1; f <= frame; ++f) {
-    progress.wasInterrupted(static_cast<int>(100LL * (f - done - 1) / (frame - done)));
+    // Its share of the percentage, spread over its sub-steps (frame 0 from the bind pose may
+    // take dozens).
+    const int from = static_cast<int>(100LL * (f - done - 1) / (frame - done));
+    const int to = static_cast<int>(100LL * (f - done) / (frame - done));
+    progress.wasInterrupted(from);
     const bool kept = f % kCheckpointEvery == 0 || f == frame;
     Pose after = f < frame ? poseAt(f + 1) : Pose{};
     if (f > 0 && samePose(state.pose, pose)) {
@@ -353,7 +359,7 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
       // The frame before a hold is shown: the hold gives back its skin and records.
       const TrackingParams& tracking = deformer_.params().tracking;
       trackTo(state, pose, progress, kept || (f < frame && samePose(pose, after)),
-              f == 0 ? tracking.bindStepDegrees : tracking.maxStepDegrees);
+              f == 0 ? tracking.bindStepDegrees : tracking.maxStepDegrees, from, to);
     }
     pose = std::move(after);
     if (kept)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -212,10 +213,35 @@ TEST(IsoTracker, ACancelledTrackKeepsItsCheckpointsAndResumesToTheSameBytes) {
   StopAfter never(1 << 30);
   d.deformFrame(40, foldAt, out, never);
   EXPECT_TRUE(sameBytes(out, whole));
-  // It resumed from a checkpoint: fewer frames to go than 41.
+  // It resumed from a checkpoint: fewer frames to go than 41 (a frame's percentage is given
+  // before it and before each of its sub-steps).
   ASSERT_FALSE(never.percents.empty());
   EXPECT_EQ(never.percents.front(), 0);
-  EXPECT_LT(never.percents.size(), 41u);
+  EXPECT_LT(std::set<int>(never.percents.begin(), never.percents.end()).size(), 41u);
+}
+
+TEST(IsoTracker, ALonePoseReportsItsSubSteps) {
+  // A posing slider's pose goes from the bind pose in steps of tracking.bind_step_degrees: to
+  // 150 degrees 60 or more of them (the clip's pose there is a hair past it), each with its
+  // share of the percentage, so a long re-track shows progress; and so does frame 0 of a
+  // sequence that starts there.
+  ImplicitDeformer d(arm().rig, arm().fields, trackingParams());
+  StopAfter never(1 << 30);
+  std::vector<glm::vec3> out;
+  const PoseAtFrame held = [](int) { return foldAt(60); };
+  d.deformFrame(-1, held, out, never);  // a frame below 0: the lone pose, from the bind pose
+  ASSERT_GE(never.percents.size(), 60u);
+  EXPECT_LE(never.percents.size(), 61u);
+  EXPECT_TRUE(std::is_sorted(never.percents.begin(), never.percents.end()));
+  EXPECT_EQ(never.percents.front(), 0);
+  EXPECT_GE(never.percents.back(), 98);  // where the last sub-step starts
+  EXPECT_LT(never.percents.back(), 100);
+  ImplicitDeformer fromBind(arm().rig, arm().fields, trackingParams());
+  StopAfter frames(1 << 30);
+  fromBind.deformFrame(1, held, out, frames);
+  EXPECT_TRUE(std::is_sorted(frames.percents.begin(), frames.percents.end()));
+  EXPECT_GT(frames.percents.size(), 60u);  // frame 0's sub-steps and frame 1's hold
+  EXPECT_LT(frames.percents.back(), 100);
 }
 
 TEST(IsoTracker, ASequenceStopsInsideAFrameWhenItsProgressAsks) {

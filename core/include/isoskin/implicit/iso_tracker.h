@@ -73,7 +73,8 @@ class IsoTracker {
   void track(TrackingState& state, const Pose& pose, Progress& progress = noProgress());
 
   /// `pose` tracked from the bind state in sub-steps of at most tracking.bind_step_degrees (no
-  /// cache: a posing slider gets the same skin however it was dragged); `out` is the skin shown
+  /// cache: a posing slider gets the same skin however it was dragged; `progress` gets the
+  /// percentage of the sub-steps); `out` is the skin shown
   /// (TrackingState::shown), here and in deformFrame.
   void deform(const Pose& pose, std::vector<glm::vec3>& out, Progress& progress = noProgress());
   /// Frame `frame` of `poseAt`, tracked from the bind pose through frames 0 .. frame (to frame
@@ -126,9 +127,11 @@ class IsoTracker {
                     const std::vector<glm::vec3>& skinned);
   /// track in sub-steps of at most `maxStepDegrees` (tracking.bind_step_degrees from the bind
   /// state), making the skin shown only when `shown` (then `state.shown` is the pose's; else it
-  /// keeps an earlier step's, and only `positions` and `contacts` move on).
+  /// keeps an earlier step's, and only `positions` and `contacts` move on). Before each
+  /// sub-step `progress` is polled with its share of percentFrom .. percentTo (none when
+  /// percentFrom < 0).
   void trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown,
-               double maxStepDegrees);
+               double maxStepDegrees, int percentFrom = -1, int percentTo = -1);
   /// Keeps `frame` in the cache besides the checkpoints, in place of the one kept before.
   void keepLast(int frame);
 
