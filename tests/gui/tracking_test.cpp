@@ -122,9 +122,16 @@ class TrackingTest : public QObject {
     w->setFrame(w->frameCount() - 1);
     QVERIFY(doc.isTracking());
     QTRY_VERIFY_WITH_TIMEOUT(doc.trackingPercent() > 0, 60000);
+    // The cancel may come while a frame on the way runs (the rotation's frame 0, whose sub-steps
+    // from the bind pose report progress) or as it finishes: either way nothing is asked again,
+    // and the note names the frame asked for.
     doc.cancelTracking();
     QVERIFY(waitForTracking(doc, 30000));
-    QVERIFY2(doc.sceneNote().contains("cancelled"), qPrintable(doc.sceneNote()));
+    QTest::qWait(300);
+    QVERIFY(!doc.isTracking());
+    QVERIFY2(
+        doc.sceneNote().contains(QString("tracking frame %1 cancelled").arg(w->frameCount() - 1)),
+        qPrintable(doc.sceneNote()));
     // The next change asks again.
     w->setFrame(w->frameCount() - 2);
     QVERIFY(doc.isTracking());

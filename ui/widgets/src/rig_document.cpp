@@ -35,6 +35,7 @@ void RigDocument::Impl::setDeformer(std::shared_ptr<ImplicitDeformer> d) {
   tracking.cancel();
   tracked.reset();
   trackingFailed.reset();
+  trackingCancelled.reset();
   deformer = std::move(d);
 }
 
@@ -44,10 +45,14 @@ bool RigDocument::Impl::tracks() const {
          method.split('|').contains("implicit");
 }
 
+TrackingRequest RigDocument::Impl::wanted() const {
+  return TrackingRequest{deformer, rig, DocumentPose{clip, fps, rotations}, frame};
+}
+
 void RigDocument::Impl::updateScene() {
   if (rig == nullptr) return;
   if (!tracks()) return showScene(currentPose(), nullptr);
-  const TrackingRequest want{deformer, rig, DocumentPose{clip, fps, rotations}, frame};
+  const TrackingRequest want = wanted();
   if (tracked != nullptr && tracked->request == want) {
     note.clear();
     return showScene(currentPose(), tracked.get());
@@ -56,6 +61,15 @@ void RigDocument::Impl::updateScene() {
     note = "implicit failed: " + trackingError;
     return showScene(currentPose(), nullptr);
   }
+  if (trackingCancelled && *trackingCancelled == want) {
+    // A job that finished as the cancel came (a frame on the way to this one) asks nothing
+    // again: the cancel stands until the frame, the pose or the deformer changes.
+    note = QString("implicit: tracking frame %1 cancelled").arg(frame);
+    if (tracked == nullptr) return showScene(currentPose(), nullptr);
+    note += QString(", showing frame %1").arg(tracked->request.frame);
+    return showScene(tracked->request.pose.at(*rig, tracked->request.frame), tracked.get());
+  }
+  trackingCancelled.reset();
   tracking.request(want);
   if (tracked == nullptr) {
     note = QString("implicit: tracking frame %1, showing its base skinning").arg(frame);
@@ -76,6 +90,8 @@ void RigDocument::Impl::trackingDone(const TrackedFrame& r) {
       trackingFailed = r.request;
       trackingError = QString::fromStdString(r.error);
       updateScene();
+    } else if (trackingCancelled) {
+      updateScene();                     // says which frame the user cancelled, and asks nothing
     } else if (!tracking.isRunning()) {  // cancelled, and not for another request
       note = QString("implicit: tracking frame %1 cancelled").arg(r.request.frame);
       emit self->sceneChanged(false);
@@ -339,7 +355,9 @@ int RigDocument::trackingPercent() const {
 }
 
 void RigDocument::cancelTracking() {
-  impl_->tracking.cancel();
+  Impl& d = *impl_;
+  if (d.rig != nullptr && d.tracks()) d.trackingCancelled = d.wanted();
+  d.tracking.cancel();
 }
 
 QString RigDocument::sceneNote() const {

@@ -50,11 +50,12 @@ struct RigDocument::Impl {
   QString bakeMessage = "not baked";
   int bakeProgress = -1;
   // correction.mode = tracking: the implicit mesh is tracked in the background (tracking_job.h);
-  // the newest frame done is shown until the asked one is, and a request that failed is not
-  // asked again until something changes.
+  // the newest frame done is shown until the asked one is, and a request that failed or that
+  // the user cancelled is not asked again until something changes.
   TrackingJob tracking;
   std::shared_ptr<const TrackedFrame> tracked;
   std::optional<TrackingRequest> trackingFailed;
+  std::optional<TrackingRequest> trackingCancelled;
   QString trackingError;
   // LBS, DQS and Delta Mush for `rig`, made once per model (Delta Mush smooths the rest mesh
   // when it is made), not once per frame.
@@ -82,6 +83,8 @@ struct RigDocument::Impl {
   void setDeformer(std::shared_ptr<ImplicitDeformer> d);
   /// The implicit method is shown and its deformer tracks.
   bool tracks() const;
+  /// The frame the scene asks the tracking for: this deformer, rig, sequence and frame.
+  TrackingRequest wanted() const;
   /// Shows the current frame. Under tracking: once it is tracked; until then the newest frame
   /// tracked (a frame behind while playing), or the base skinning, with the tracking asked for.
   void updateScene();
