@@ -338,11 +338,10 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
   }
   Pose pose = poseAt(done + 1);
   for (int f = done + 1; f <= frame; ++f) {
-    // Its share of the percentage, spread over its sub-steps (frame 0 from the bind pose may
-    // take dozens).
+    // Its share of the percentage, given before each of its sub-steps (frame 0 from the bind
+    // pose may take dozens).
     const int from = static_cast<int>(100LL * (f - done - 1) / (frame - done));
     const int to = static_cast<int>(100LL * (f - done) / (frame - done));
-    progress.wasInterrupted(from);
     const bool kept = f % kCheckpointEvery == 0 || f == frame;
     Pose after = f < frame ? poseAt(f + 1) : Pose{};
     if (f > 0 && samePose(state.pose, pose)) {
@@ -350,6 +349,7 @@ void IsoTracker::deformAt(int frame, const PoseAtFrame& poseAt, const std::vecto
       // its own result, skin that a stage after the march had moved across a contact surface
       // went back onto it, frame after frame (the arm held at 165 degrees: vertices moving by
       // up to 4% of the diagonal every frame; core/implicit/README.md).
+      if (progress.wasInterrupted(from)) throw Cancelled();
       if (f == done + 1 && resumed != nullptr) {
         deformer_.corrections_ = resumed->corrections;
         deformer_.base_ = resumed->base;

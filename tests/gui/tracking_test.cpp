@@ -138,6 +138,11 @@ class TrackingTest : public QObject {
     QVERIFY(waitForTracking(doc));
     QVERIFY(doc.sceneNote().isEmpty());
     QCOMPARE(w->sceneInput().meshes.front().label, std::string("implicit"));
+    // And coming back to the cancelled frame asks for it again.
+    w->setFrame(w->frameCount() - 1);
+    QVERIFY(doc.isTracking());
+    QVERIFY(waitForTracking(doc));
+    QVERIFY2(doc.sceneNote().isEmpty(), qPrintable(doc.sceneNote()));
   }
 
   void playbackShowsTrackedFrames() {

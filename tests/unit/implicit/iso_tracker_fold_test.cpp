@@ -42,10 +42,10 @@ TEST(IsoTracker, FoldKeepsFewerPairsThanStateless) {
 }
 
 // A lone pose (--rotate, a posing slider) is tracked from the bind pose in sub-steps of
-// tracking.bind_step_degrees (2.5, the fold clip's frame step): the arm bent alone to any angle
-// from 130 to 155 degrees (every 2.5) has no pair, as along the clip. In the 10-degree steps of
-// a clip's frames it kept 27 at 147.5 degrees and 28 at 152.5 (core/implicit/LIMITS.md, "A
-// lone pose").
+// tracking.bind_step_degrees (2.5, the fold clip's frame step): the fold's poses alone have no
+// pair, as along the clip (measured every 2.5 degrees from 130 to 155; asserted at 147.5 and
+// 152.5). In steps of tracking.max_step_degrees (10), as before the bind step, they kept 27 and
+// 28 (core/implicit/LIMITS.md, "A lone pose").
 TEST(IsoTracker, ALonePoseIsTrackedInTheClipsSteps) {
   ImplicitSkinningParams coarse = trackingParams();
   coarse.tracking.bindStepDegrees = 10.0;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <set>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -204,7 +203,7 @@ TEST(IsoTracker, ACancelledTrackKeepsItsCheckpointsAndResumesToTheSameBytes) {
 
   ImplicitDeformer d(arm().rig, arm().fields, trackingParams());
   std::vector<glm::vec3> out;
-  StopAfter stop(60);  // about frame 29, past frame 16's checkpoint (two polls a frame)
+  StopAfter stop(30);  // about frame 29, past frame 16's checkpoint (a poll a sub-step)
   EXPECT_THROW(d.deformFrame(40, foldAt, out, stop), Cancelled);
   ASSERT_FALSE(stop.percents.empty());
   EXPECT_TRUE(std::is_sorted(stop.percents.begin(), stop.percents.end()));
@@ -213,11 +212,10 @@ TEST(IsoTracker, ACancelledTrackKeepsItsCheckpointsAndResumesToTheSameBytes) {
   StopAfter never(1 << 30);
   d.deformFrame(40, foldAt, out, never);
   EXPECT_TRUE(sameBytes(out, whole));
-  // It resumed from a checkpoint: fewer frames to go than 41 (a frame's percentage is given
-  // before it and before each of its sub-steps).
+  // It resumed from a checkpoint: fewer frames to go than 41 (one sub-step each).
   ASSERT_FALSE(never.percents.empty());
   EXPECT_EQ(never.percents.front(), 0);
-  EXPECT_LT(std::set<int>(never.percents.begin(), never.percents.end()).size(), 41u);
+  EXPECT_LT(never.percents.size(), 41u);
 }
 
 TEST(IsoTracker, ALonePoseReportsItsSubSteps) {
@@ -251,7 +249,7 @@ TEST(IsoTracker, ASequenceStopsInsideAFrameWhenItsProgressAsks) {
   ImplicitDeformer reference(arm().rig, arm().fields, trackingParams());
   reference.deformFrame(40, foldAt, whole);
   ImplicitDeformer d(arm().rig, arm().fields, trackingParams());
-  StopAfter stop(60);  // about frame 29, past frame 16's checkpoint (two polls a frame)
+  StopAfter stop(30);  // about frame 29, past frame 16's checkpoint (a poll a sub-step)
   size_t visited = 0;
   EXPECT_THROW(d.deformFrames(
                    {40}, foldAt, [&](size_t, const std::vector<glm::vec3>&) { ++visited; }, stop),
@@ -295,21 +293,23 @@ TEST(IsoTracker, LargeStepsAreSubStepped) {
 }
 
 TEST(IsoTracker, CountsOneCorrectionPerStep) {
-  // Stateless: one a pose. Tracking a lone pose from the bind pose to 25 degrees: ceil(25 / 2.5)
-  // sub-steps (tracking.bind_step_degrees); the same change from a state, ceil(25 / 10)
-  // (tracking.max_step_degrees).
+  // Stateless: one a pose. Tracking a lone pose from the bind pose to 25 degrees: ceil(25 / 3)
+  // sub-steps (tracking.bind_step_degrees 3, off the turn's multiples); the same change from a
+  // state, ceil(25 / 10) (tracking.max_step_degrees).
   ImplicitDeformer s(arm().rig, arm().fields, statelessParams());
   std::vector<glm::vec3> out;
   s.deform(foldAt(10), out);
   s.deform(foldAt(20), out);
   EXPECT_EQ(s.correctionCount(), 2u);
-  ImplicitDeformer t(arm().rig, arm().fields, trackingParams());
+  ImplicitSkinningParams thirds = trackingParams();
+  thirds.tracking.bindStepDegrees = 3.0;
+  ImplicitDeformer t(arm().rig, arm().fields, thirds);
   t.deform(foldAt(10), out);
-  EXPECT_EQ(t.correctionCount(), 10u);
+  EXPECT_EQ(t.correctionCount(), 9u);
   IsoTracker tracker(arm().rig, t);
   TrackingState state = tracker.bindState();
   tracker.track(state, foldAt(10));
-  EXPECT_EQ(t.correctionCount(), 13u);
+  EXPECT_EQ(t.correctionCount(), 12u);
 }
 
 TEST(IsoTracker, ReturnsToRestAfterTheFold) {

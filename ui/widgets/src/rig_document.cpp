@@ -51,8 +51,12 @@ TrackingRequest RigDocument::Impl::wanted() const {
 
 void RigDocument::Impl::updateScene() {
   if (rig == nullptr) return;
-  if (!tracks()) return showScene(currentPose(), nullptr);
+  if (!tracks()) {
+    trackingCancelled.reset();  // shown again later, the implicit mesh is asked for again
+    return showScene(currentPose(), nullptr);
+  }
   const TrackingRequest want = wanted();
+  if (trackingCancelled && !(*trackingCancelled == want)) trackingCancelled.reset();
   if (tracked != nullptr && tracked->request == want) {
     note.clear();
     return showScene(currentPose(), tracked.get());
@@ -69,7 +73,6 @@ void RigDocument::Impl::updateScene() {
     note += QString(", showing frame %1").arg(tracked->request.frame);
     return showScene(tracked->request.pose.at(*rig, tracked->request.frame), tracked.get());
   }
-  trackingCancelled.reset();
   tracking.request(want);
   if (tracked == nullptr) {
     note = QString("implicit: tracking frame %1, showing its base skinning").arg(frame);

@@ -221,11 +221,11 @@ struct TrackingParams {
   /// Between two evaluated poses no joint turns more than this (degrees): a larger change is
   /// split into equal steps of the joints' local transforms (slerp), each one corrected.
   double maxStepDegrees = 10.0;
-  /// The same limit on the path from the bind pose (a lone pose: --rotate, the posing sliders;
-  /// a sequence's first frame), often a far larger change than a frame's. The arm bent alone to
-  /// 150 / 155 / 160 / 165 degrees kept 26 / 0 / 169 / 247 crossing pairs in 10-degree steps,
-  /// 0 / 0 / 54 / 173 in 2.5-degree steps, the fold clip's frame step (core/implicit/LIMITS.md,
-  /// "A lone pose").
+  /// The same limit (degrees) on the path from the bind pose (a lone pose: --rotate, the posing
+  /// sliders; a sequence's first frame), often a far larger change than a frame's. The arm bent
+  /// alone to 150 / 155 / 160 / 165 degrees kept 26 / 0 / 169 / 247 crossing pairs in 10-degree
+  /// steps, 0 / 0 / 54 / 173 in 2.5-degree steps, the fold clip's frame step
+  /// (core/implicit/LIMITS.md, "A lone pose").
   double bindStepDegrees = 2.5;
   /// Return to rest: a vertex whose own bones have turned by theta relative to each other
   /// since the bind pose starts from smoothstep(0, rest_blend_degrees, theta) of the tracked

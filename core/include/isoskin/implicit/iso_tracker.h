@@ -13,9 +13,10 @@
 // blended toward the stateless start where its own bones are near their bind angles
 // (tracking.rest_blend_degrees: the way back to the rest shape), and corrected by
 // ImplicitDeformer::correct with the previous contacts. A pose change where a node turns more than
-// tracking.max_step_degrees (from the bind pose: tracking.bind_step_degrees) goes in equal
-// interpolated steps, and a step whose carry takes skin in
-// contact across other skin pressed into it is halved (tracking.max_splits, tracking.split_share).
+// tracking.max_step_degrees (a lone pose and a sequence's frame 0, from the bind pose:
+// tracking.bind_step_degrees) goes in equal interpolated steps, and a step whose carry takes skin
+// in contact across other skin pressed into it is halved (tracking.max_splits,
+// tracking.split_share).
 //
 // Canonical paths, so a result does not depend on how it was asked for: a lone pose is tracked
 // from the bind pose; frame N of a sequence from the bind pose through frames 0, 1, .. N. States
@@ -125,11 +126,11 @@ class IsoTracker {
   /// Whether `start` (per file vertex) has such a pair; `skinned`: the pose's base skinning.
   bool carryCrosses(const TrackingState& state, const std::vector<glm::vec3>& start,
                     const std::vector<glm::vec3>& skinned);
-  /// track in sub-steps of at most `maxStepDegrees` (tracking.bind_step_degrees from the bind
-  /// state), making the skin shown only when `shown` (then `state.shown` is the pose's; else it
-  /// keeps an earlier step's, and only `positions` and `contacts` move on). Before each
-  /// sub-step `progress` is polled with its share of percentFrom .. percentTo (none when
-  /// percentFrom < 0).
+  /// track in sub-steps of at most `maxStepDegrees` (deform and a sequence's frame 0:
+  /// tracking.bind_step_degrees; else tracking.max_step_degrees), making the skin shown only when
+  /// `shown` (then `state.shown` is the pose's; else it keeps an earlier step's, and only
+  /// `positions` and `contacts` move on). Before each sub-step `progress` is polled with its share
+  /// of percentFrom .. percentTo (none when percentFrom < 0).
   void trackTo(TrackingState& state, const Pose& pose, Progress& progress, bool shown,
                double maxStepDegrees, int percentFrom = -1, int percentTo = -1);
   /// Keeps `frame` in the cache besides the checkpoints, in place of the one kept before.

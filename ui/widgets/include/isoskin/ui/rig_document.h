@@ -140,7 +140,9 @@ class RigDocument : public QObject {
   /// The frame being tracked to (-1 when none) and the percentage of its way.
   int trackingFrame() const;
   int trackingPercent() const;
-  /// Stops tracking (the scene keeps the newest frame tracked; the next change asks again).
+  /// Stops tracking (the scene keeps the newest frame tracked and sceneNote() says which frame
+  /// was cancelled; it is asked for again once the frame, the pose, the fields or the method
+  /// shown change).
   void cancelTracking();
   /// Why the scene shows something else than asked ("implicit: the fields are not baked yet,
   /// ..."), or empty.
