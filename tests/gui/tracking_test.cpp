@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTimer>
@@ -112,6 +113,21 @@ class TrackingTest : public QObject {
     w->selectBone(0);
     QVERIFY(!doc.isTracking());
     w->selectBone(-1);
+  }
+
+  void thePoseStepIsInTheParameters() {
+    QVERIFY(waitForBake(*w));
+    auto* step = w->findChild<QDoubleSpinBox*>("bind_step");
+    QVERIFY(step != nullptr);
+    QCOMPARE(step->value(), 2.5);  // tracking.bind_step_degrees' default
+    step->setValue(10.0);
+    QTRY_COMPARE_WITH_TIMEOUT(w->params().tracking.bindStepDegrees, 10.0, 5000);
+    QVERIFY(waitForBake(*w));
+    QVERIFY(w->hasFields());
+    isoskin::ImplicitSkinningParams p = w->params();
+    p.tracking.bindStepDegrees = 5.0;
+    w->setParams(p);
+    QCOMPARE(step->value(), 5.0);  // the panel shows parameters set elsewhere
   }
 
   void aLongReTrackCanBeCancelled() {

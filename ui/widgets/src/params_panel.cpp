@@ -49,6 +49,12 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   correction->setToolTip(
       "stateless: every frame corrects its base skinning; tracking: every frame starts from the "
       "previous one along the clip (deep bends keep their contacts), tracked in the background");
+  poseStep = doubleBox(0.1, 90.0, 0.5, 1,
+                       "Tracking: a posed rest pose (the posing sliders) and a clip's frame 0 are "
+                       "tracked from the bind pose in steps of at most this many degrees; larger "
+                       "is faster, smaller keeps a deep bend's skin apart "
+                       "(tracking.bind_step_degrees)");
+  poseStep->setObjectName("bind_step");
   sigma =
       doubleBox(0.01, 1.0, 0.05, 2, "Step of the march p += sigma (iso - f) grad f / |grad f|^2");
   epsilon = doubleBox(1e-6, 0.1, 1e-4, 5, "Converged when |f - iso| < epsilon");
@@ -62,6 +68,7 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("operator", op);
   form->addRow("base", base);
   form->addRow("correction", correction);
+  form->addRow("pose step (deg)", poseStep);
   form->addRow("step (sigma)", sigma);
   form->addRow("epsilon", epsilon);
   form->addRow("contact (deg)", contact);
@@ -72,7 +79,7 @@ ParamsPanel::ParamsPanel(QWidget* parent) : QWidget(parent) {
   };
   for (QComboBox* c : {mode, op, base, correction})
     connect(c, QOverload<int>::of(&QComboBox::currentIndexChanged), this, changed);
-  for (QDoubleSpinBox* d : {h, sigma, epsilon, contact, flat})
+  for (QDoubleSpinBox* d : {h, poseStep, sigma, epsilon, contact, flat})
     connect(d, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, changed);
   for (QSpinBox* s : {perBone, resolution, iterations})
     connect(s, QOverload<int>::of(&QSpinBox::valueChanged), this, changed);
@@ -89,6 +96,7 @@ void ParamsPanel::setParams(const ImplicitSkinningParams& p) {
   op->setCurrentIndex(p.composition.jointOperator == CompositionOperator::Blend ? 0 : 1);
   base->setCurrentIndex(p.correction.base == BaseMethod::Dqs ? 0 : 1);
   correction->setCurrentIndex(p.correction.mode == CorrectionMode::Tracking ? 1 : 0);
+  poseStep->setValue(p.tracking.bindStepDegrees);
   sigma->setValue(p.correction.sigma);
   epsilon->setValue(p.correction.epsilon);
   contact->setValue(p.correction.contactDegrees);
@@ -108,6 +116,7 @@ ImplicitSkinningParams ParamsPanel::params() const {
   p.correction.base = base->currentIndex() == 0 ? BaseMethod::Dqs : BaseMethod::Lbs;
   p.correction.mode =
       correction->currentIndex() == 1 ? CorrectionMode::Tracking : CorrectionMode::Stateless;
+  p.tracking.bindStepDegrees = poseStep->value();
   p.correction.sigma = sigma->value();
   p.correction.epsilon = epsilon->value();
   p.correction.contactDegrees = contact->value();

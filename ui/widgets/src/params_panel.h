@@ -29,7 +29,8 @@ class ParamsPanel : public QWidget {
   QSpinBox* resolution = nullptr;
   QComboBox* op = nullptr;
   QComboBox* base = nullptr;
-  QComboBox* correction = nullptr;  // correction.mode
+  QComboBox* correction = nullptr;     // correction.mode
+  QDoubleSpinBox* poseStep = nullptr;  // tracking.bind_step_degrees
   QDoubleSpinBox* sigma = nullptr;
   QDoubleSpinBox* epsilon = nullptr;
   QDoubleSpinBox* contact = nullptr;
