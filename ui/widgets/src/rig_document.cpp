@@ -65,22 +65,18 @@ void RigDocument::Impl::updateScene() {
     note = "implicit failed: " + trackingError;
     return showScene(currentPose(), nullptr);
   }
-  if (trackingCancelled && *trackingCancelled == want) {
-    // A job that finished as the cancel came (a frame on the way to this one) asks nothing
-    // again: the cancel stands until the frame, the pose or the deformer changes.
-    note = QString("implicit: tracking frame %1 cancelled").arg(frame);
-    if (tracked == nullptr) return showScene(currentPose(), nullptr);
-    note += QString(", showing frame %1").arg(tracked->request.frame);
-    return showScene(tracked->request.pose.at(*rig, tracked->request.frame), tracked.get());
-  }
-  tracking.request(want);
+  // A cancelled frame is not asked again (a job on the way to it may finish as the cancel
+  // comes): the cancel stands until the frame, the pose, the deformer or the method changes.
+  QString what = QString("implicit: tracking frame %1").arg(frame);
+  if (trackingCancelled)
+    what += " cancelled";
+  else
+    tracking.request(want);
   if (tracked == nullptr) {
-    note = QString("implicit: tracking frame %1, showing its base skinning").arg(frame);
+    note = what + ", showing its base skinning";
     return showScene(currentPose(), nullptr);
   }
-  note = QString("implicit: tracking frame %1, showing frame %2")
-             .arg(frame)
-             .arg(tracked->request.frame);
+  note = what + QString(", showing frame %1").arg(tracked->request.frame);
   showScene(tracked->request.pose.at(*rig, tracked->request.frame), tracked.get());
 }
 
