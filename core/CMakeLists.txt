@@ -44,12 +44,14 @@ add_library(isoskin_core
   fields/rest_fit.cpp
   implicit/contact_smoothing.cpp
   implicit/contact_surface.cpp
+  implicit/shown_smoothing.cpp
   implicit/side_repair.cpp
   implicit/crossing_push.cpp
   implicit/spike_smoothing.cpp
   implicit/arap_target.cpp
   implicit/correction_report.cpp
   implicit/displacement_smoothing.cpp
+  implicit/edge_restoration.cpp
   implicit/field_composition.cpp
   implicit/fold_relaxation.cpp
   implicit/global_field.cpp

@@ -120,6 +120,10 @@ void visitParams(Params& p, Visitor&& v) {
     Range<double>{0.0, 1.0});
   v("correction", "spike_rounds", p.correction.spikeRounds, Range<int>{0, 64});
   v("correction", "spike_excess", p.correction.spikeExcess, Range<double>{0.0, 10.0});
+  v("correction", "edge_restoration_iterations", p.correction.edgeRestorationIterations,
+    Range<int>{0, 1000});
+  v("correction", "edge_restoration_normal_hold", p.correction.edgeRestorationNormalHold,
+    Range<double>{0.0, 10000.0});
   v("correction", "fold_relaxation", p.correction.foldRelaxation);
   v("correction", "fold_span", p.correction.foldSpan, Range<int>{1, 50});
   v("correction", "fold_rings", p.correction.foldRings, Range<int>{0, 20});

@@ -10,29 +10,34 @@ glm::dvec3 arapOffset(const OneRingWeights& rings, size_t v, const std::vector<g
   const uint32_t begin = rings.offsets[v], end = rings.offsets[v + 1];
   if (begin == end) return glm::dvec3(0.0);
   const glm::dvec3 r = rest[v], p = posed[v];
-  // Covariance S = sum_j |w_j| e_j e'_j^T, rest edges e_j, posed edges e'_j; R = V U^T of its
-  // SVD U S V^T, a reflection turned into a rotation by flipping the weakest axis.
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (uint32_t k = begin; k < end; ++k) {
-    const glm::dvec3 e = rest[rings.ids[k]] - r, q = posed[rings.ids[k]] - p;
-    const Eigen::Vector3d a(e.x, e.y, e.z), b(q.x, q.y, q.z);
-    cov += std::abs(rings.weights[k]) * a * b.transpose();
-  }
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();
-  if (svd.singularValues()(1) > 1e-12 * svd.singularValues()(0)) {
-    Eigen::Matrix3d u = svd.matrixU();
-    if ((svd.matrixV() * u.transpose()).determinant() < 0.0) u.col(2) *= -1.0;
-    rot = svd.matrixV() * u.transpose();
-  }
+  // Covariance S = sum_j |w_j| e_j e'_j^T, rest edges e_j, posed edges e'_j.
+  glm::dmat3 cov(0.0);
+  for (uint32_t k = begin; k < end; ++k)
+    cov += std::abs(rings.weights[k]) *
+           glm::outerProduct(rest[rings.ids[k]] - r, posed[rings.ids[k]] - p);
+  const glm::dmat3 rot = bestRotation(cov);
   glm::dvec3 offset(0.0);
-  for (uint32_t k = begin; k < end; ++k) {
-    const glm::dvec3 d = r - rest[rings.ids[k]];
-    const Eigen::Vector3d turned = rot * Eigen::Vector3d(d.x, d.y, d.z);
-    offset += rings.weights[k] *
-              (posed[rings.ids[k]] + glm::dvec3(turned.x(), turned.y(), turned.z()) - p);
-  }
+  for (uint32_t k = begin; k < end; ++k)
+    offset += rings.weights[k] * (posed[rings.ids[k]] + rot * (r - rest[rings.ids[k]]) - p);
   return offset;
+}
+
+glm::dmat3 bestRotation(const glm::dmat3& covariance) {
+  // glm is column-major: covariance[c][r] is row r, column c.
+  Eigen::Matrix3d s;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      s(r, c) = covariance[c][r];
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(s, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (!(svd.singularValues()(1) > 1e-12 * svd.singularValues()(0))) return glm::dmat3(1.0);
+  Eigen::Matrix3d u = svd.matrixU();
+  if ((svd.matrixV() * u.transpose()).determinant() < 0.0) u.col(2) *= -1.0;
+  const Eigen::Matrix3d rot = svd.matrixV() * u.transpose();
+  glm::dmat3 out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      out[c][r] = rot(r, c);
+  return out;
 }
 
 }  // namespace isoskin

@@ -14,7 +14,6 @@
 #include "isoskin/implicit/displacement_smoothing.h"
 #include "isoskin/implicit/iso_tracker.h"
 #include "isoskin/implicit/side_repair.h"
-#include "isoskin/implicit/spike_smoothing.h"
 #include "isoskin/rig/rest_mesh.h"
 #include "isoskin/skinning/skinning.h"
 
@@ -437,20 +436,9 @@ void ImplicitDeformer::correct(const std::vector<glm::mat4>& skinning,
     pushCrossingsApart(rest_, binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
                        positions_, guarded, pushed, c.foldRelaxation ? &crossing : nullptr);
   std::vector<bool> despiked(n);
-  if (shown && c.intersectionGuard && c.spikeRounds > 0) {
-    // What the smoothing took of the volume goes back, spread smoothly over and around the
-    // smoothed skin (the fold at 165 degrees under tracking: 0.949 without it, 0.986 with it,
-    // against 0.991 unsmoothed; not spread and along the smoothed skin's normals, it rippled).
-    const std::vector<glm::dvec3> spiked = positions_;
-    if (smoothSpikes(binding_, c, skinnedOrBase, stretchLimit, *intersectionGuard_, held,
-                     positions_, guarded, despiked) > 0 &&
-        c.volumeGuard) {
-      const std::vector<glm::dvec3> smoothed = positions_;
-      volumeGuard_->keep(spiked, skinnedOrBase, held, c.volumeBulgeRings, positions_);
-      intersectionGuard_->keepRound(smoothed, held, c.intersectionHalvings, stretchLimit,
-                                    positions_, guarded);
-    }
-  }
+  if (shown)
+    smoothShown(skinnedOrBase, held, stretchLimit, tracking != nullptr, positions_, guarded,
+                despiked);
   contacts_.resize(n);
   for (size_t w = 0; w < n; ++w)
     contacts_[w] = state[w].stop == StopReason::Contact ? state[w].contactBone : int16_t(-1);

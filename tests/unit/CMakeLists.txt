@@ -29,6 +29,7 @@ add_executable(isoskin_unit_tests
   fields/poisson_subset_test.cpp
   fields/rest_fit_test.cpp
   implicit/arap_target_test.cpp
+  implicit/edge_restoration_test.cpp
   implicit/correction_report_test.cpp
   implicit/displacement_smoothing_test.cpp
   implicit/fold_relaxation_test.cpp

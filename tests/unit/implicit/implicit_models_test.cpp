@@ -176,7 +176,9 @@ TEST(ImplicitOnModelsConfidence, SmoothAcrossEdges) {
 
 // The horse's lips are modelled touching, and its Idle closes the jaw into them: DQS has new
 // crossings there from the first frame. The fields do not explain the lips (confidence 0), so
-// only the crossing push parts them: without it the implicit skin keeps every one of them.
+// only the stages that move such skin part them: the crossing push, and after it the edge
+// restoration, whose slides open them along the skin. Without both the implicit skin keeps every
+// one of them.
 TEST(ImplicitOnModelsCrossingPush, PartsTheLipsTheJawClosesIntoEachOther) {
   ISOSKIN_REQUIRE_MODELS();
   ImportReport report;
@@ -186,19 +188,27 @@ TEST(ImplicitOnModelsCrossingPush, PartsTheLipsTheJawClosesIntoEachOther) {
   ImplicitSkinningParams params;
   const BakedFields fields = fitAndBakeFields(rig, params);
   const QualityRest rest = makeQualityRest(rig);
-  std::vector<glm::vec3> dqs, pushed, unpushed;
+  std::vector<glm::vec3> dqs, both, pushed, restored, neither;
   skinDqs(rig, skinningMatrices(rig, pose), dqs);
-  ImplicitDeformer(rig, fields, params).deform(pose, pushed);
+  ImplicitDeformer(rig, fields, params).deform(pose, both);
   params.correction.crossingPushRounds = 0;
-  ImplicitDeformer(rig, fields, params).deform(pose, unpushed);
+  ImplicitDeformer(rig, fields, params).deform(pose, restored);
+  params.correction.edgeRestorationIterations = 0;
+  ImplicitDeformer(rig, fields, params).deform(pose, neither);
+  params.correction.crossingPushRounds = ImplicitSkinningParams{}.correction.crossingPushRounds;
+  ImplicitDeformer(rig, fields, params).deform(pose, pushed);
   const size_t inDqs = newIntersectingPairs(rest, dqs).size();
-  const size_t left = newIntersectingPairs(rest, unpushed).size();
-  const size_t after = newIntersectingPairs(rest, pushed).size();
-  std::printf("horse Idle frame 0: new pairs DQS %zu, implicit without the push %zu, with it %zu\n",
-              inDqs, left, after);
+  const size_t left = newIntersectingPairs(rest, neither).size();
+  std::printf(
+      "horse Idle frame 0: new pairs DQS %zu, implicit without the push and the edge restoration "
+      "%zu, with the push %zu, with the restoration %zu, with both %zu\n",
+      inDqs, left, newIntersectingPairs(rest, pushed).size(),
+      newIntersectingPairs(rest, restored).size(), newIntersectingPairs(rest, both).size());
   EXPECT_GE(inDqs, 10u);
   EXPECT_EQ(left, inDqs);
-  EXPECT_EQ(after, 0u);
+  EXPECT_EQ(newIntersectingPairs(rest, pushed).size(), 0u);
+  EXPECT_EQ(newIntersectingPairs(rest, restored).size(), 0u);
+  EXPECT_EQ(newIntersectingPairs(rest, both).size(), 0u);
 
   // Tracking shows the pushed skin, and carries the skin before the push to the next step.
   ImplicitSkinningParams tracked;

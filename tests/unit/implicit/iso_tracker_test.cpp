@@ -345,6 +345,10 @@ TEST(IsoTracker, ConfidenceDoesNotCompound) {
   ImplicitSkinningParams p = trackingParams();
   p.correction.confidenceIsoFull = 0.0;  // most of the arm partly trusted
   p.correction.confidenceIsoZero = 0.05;
+  // The edge restoration slides the skin shown along itself each time it is given; the tracker
+  // never starts a step from the skin shown (it carries the skin before it), so it is left out
+  // here, where the shown skin is fed back to measure the scaling alone.
+  p.correction.edgeRestorationIterations = 0;
   ImplicitDeformer d(arm().rig, arm().fields, p);
   const std::vector<glm::mat4> skinning = skinningMatrices(arm().rig, foldAt(40));  // 100 deg
   std::vector<glm::vec3> base, once, twice;

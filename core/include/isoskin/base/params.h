@@ -198,6 +198,18 @@ struct CorrectionParams {
   /// 0.090, its limit 0.092); 0.1 left Sleep at its limit (core/implicit/README.md).
   int spikeRounds = 4;
   double spikeExcess = 0.05;
+  /// Conjugate-gradient steps of the edge restoration, the last stage (implicit/
+  /// edge_restoration.h; 0: off): one global as-rigid-as-possible solve over the skin shown, in
+  /// which every vertex but the contact-held ones may slide along the skin and is held across it
+  /// with edge_restoration_normal_hold times its edges' stiffness; then the intersection guard
+  /// takes back what that makes cross. Tracking mode only, the skin shown only (the next step
+  /// carries the skin before it: run before the guards and carried, it made the fold cross from
+  /// 137.5 degrees). On the quality table's 12 clips it lowered the mean edge distortion on every
+  /// clip, below DQS's on 8, and the pairs on 10 (none rose); 1 local step and 30 CG steps did
+  /// as well as 4 and 60, and a hold of 3 or 30 as 10. In stateless mode it did as much, but
+  /// left stateless below tracking on robot_Punch (core/implicit/LIMITS.md).
+  int edgeRestorationIterations = 30;
+  double edgeRestorationNormalHold = 10.0;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),
   /// after the intersection guard. A fold: two triangles within fold_span edges of each other
   /// that cross. In up to fold_rounds rounds, fold_iterations x 2^round smoothing steps toward

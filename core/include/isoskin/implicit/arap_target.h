@@ -24,4 +24,10 @@ namespace isoskin {
 glm::dvec3 arapOffset(const OneRingWeights& rings, size_t v, const std::vector<glm::dvec3>& rest,
                       const std::vector<glm::dvec3>& posed);
 
+/// The rotation R (det +1) maximising trace(R S) for the covariance S = sum_j a_j e_j e'_j^T of
+/// rest edges e_j and posed edges e'_j (Sorkine and Alexa 2007, Eq. 6: R = V U^T of the SVD
+/// U S V^T, a reflection turned into a rotation by flipping the weakest axis). The identity
+/// where S has rank 1 or less (all edges parallel).
+glm::dmat3 bestRotation(const glm::dmat3& covariance);
+
 }  // namespace isoskin

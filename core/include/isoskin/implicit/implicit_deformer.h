@@ -8,8 +8,8 @@
 // base scaled by the vertex's confidence and smoothed (displacement_smoothing.h), the volume
 // kept (volume_guard.h), skin kept from crossing skin (intersection_guard.h), skin that crosses
 // skin from past a crease put back on its side (side_repair.h), folds of the skin through
-// itself smoothed apart (fold_relaxation.h), crossings parted (crossing_push.h) and spikes
-// smoothed (spike_smoothing.h).
+// itself smoothed apart (fold_relaxation.h), crossings parted (crossing_push.h), spikes
+// smoothed (spike_smoothing.h) and edge lengths given back (edge_restoration.h).
 //
 // Frames and units: positions in and out in the model frame (rig.h), posed; field values are
 // dimensionless (1/2 on a bone's surface, 1 inside), gradients point inward. Lengths in the
@@ -72,11 +72,16 @@
 //    skinning's, and the guard takes back what that makes cross; rigid components never move.
 //    It parts what the fields cannot: skin they do not explain (confidence 0), sides they did
 //    not set apart at rest. In tracking mode the next step carries the skin before the push;
-//  - last of all (spike_smoothing.h), in up to spike_rounds rounds: a corrected vertex with a
+//  - then (spike_smoothing.h), in up to spike_rounds rounds: a corrected vertex with a
 //    one-ring edge distorted more than spike_excess beyond the same edge of the base skinning,
 //    the tip of its spike, takes its neighbours' mean correction where that lowers its
 //    one-ring's distortion, the guard takes back what that makes cross, and the volume it took
-//    goes out again from the contacts; not carried either.
+//    goes out again from the contacts; not carried either;
+//  - last of all, in tracking mode (edge_restoration.h), one global as-rigid-as-possible solve of
+//    edge_restoration_iterations conjugate-gradient steps: the skin slides along itself back
+//    toward its rest edge lengths, held across itself (edge_restoration_normal_hold) and at its
+//    contacts; the volume it took goes back as after the spike smoothing and the guard takes
+//    back what it makes cross; not carried either.
 //
 // correction.mode = tracking starts each frame from the previous one instead (iso_tracker.h):
 // deform() then tracks from the bind pose to the pose, deformFrame() along the sequence's
@@ -217,6 +222,13 @@ class ImplicitDeformer : public Deformer {
   void relax(std::vector<State>& state);
   /// `trackingStep` as correct()'s `tracking`: given in tracking mode.
   void smoothContacts(std::vector<State>& state, const TrackingStep* trackingStep);
+  /// The smoothings of the skin shown only (not carried): the spike smoothing, then, when
+  /// `tracked` (tracking mode), the edge restoration, each with the volume it took given back
+  /// and the guard after it. `base` is this pose's base skinning, per welded vertex like the
+  /// rest.
+  void smoothShown(const std::vector<glm::dvec3>& base, const std::vector<bool>& held,
+                   double stretchLimit, bool tracked, std::vector<glm::dvec3>& positions,
+                   std::vector<bool>& guarded, std::vector<bool>& despiked);
 
   const Rig& rig_;
   ImplicitSkinningParams params_;
