@@ -125,6 +125,24 @@ TEST(Params, CompositionAndCorrectionRefusalsNameTheKey) {
             "");
 }
 
+TEST(Params, EdgeRestoration) {
+  const ImplicitSkinningParams d;
+  EXPECT_EQ(d.correction.edgeRestorationIterations, 30);  // documented defaults
+  EXPECT_EQ(d.correction.edgeRestorationNormalHold, 10.0);
+  const ImplicitSkinningParams t = paramsFromJson(
+      R"({"correction": {"edge_restoration_iterations": 0, "edge_restoration_normal_hold": 3}})",
+      "p.json");
+  EXPECT_EQ(t.correction.edgeRestorationIterations, 0);
+  EXPECT_EQ(t.correction.edgeRestorationNormalHold, 3.0);
+  EXPECT_EQ(paramsFromJson(paramsToJson(t), "p.json").correction.edgeRestorationNormalHold, 3.0);
+  EXPECT_NE(refusal(R"({"correction": {"edge_restoration_iterations": -1}})")
+                .find("correction.edge_restoration_iterations"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"correction": {"edge_restoration_normal_hold": -2}})")
+                .find("correction.edge_restoration_normal_hold"),
+            std::string::npos);
+}
+
 TEST(Params, CorrectionModeAndTracking) {
   const ImplicitSkinningParams d;
   EXPECT_EQ(d.correction.mode, CorrectionMode::Tracking);  // documented default
