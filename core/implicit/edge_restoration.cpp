@@ -89,8 +89,8 @@ void restoreEdgeLengths(const VertexRows& rings, const std::vector<glm::dvec3>& 
   });
   direction = z;
   double rz = dot(residual, z);
-  // Converged: p already solves the system to rounding (at rest, and wherever the skin only
-  // turned), so it stays to the bit.
+  // Converged: p already solves the system to rounding (at rest, or where the whole skin only
+  // turned), so it stays to the bit; the test is over the whole skin, not per vertex.
   double scale = 0.0;
   for (size_t i = 0; i < n; ++i)
     if (free[i]) scale += glm::dot(rhs[i], rhs[i]) / diagonal[i];

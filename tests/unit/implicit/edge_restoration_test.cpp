@@ -143,7 +143,7 @@ TEST(EdgeRestoration, SkinMovedAcrossItselfKeepsItsPlace) {
     x[p.rings.ids[k]] *= (kRadius + 0.5 * lift) / kRadius;
   restoreEdgeLengths(p.rings, p.rest, p.triangles, kNoneFixed, 30, 10.0, x);
   EXPECT_GT(std::hypot(x[middle].x, x[middle].z) - kRadius, 0.8 * lift);
-  // With no hold across the skin the same solve takes the bump down by a third or more.
+  // With no hold across the skin the same solve takes the bump down by 30% or more.
   std::vector<glm::dvec3> loose = p.rest;
   loose[middle] *= (kRadius + lift) / kRadius;
   for (uint32_t k = p.rings.offsets[middle]; k < p.rings.offsets[middle + 1]; ++k)
@@ -171,6 +171,84 @@ TEST(EdgeRestoration, FixedVerticesKeepTheirPositionsToTheBit) {
     }
   }
   EXPECT_GT(moved, 50u);
+}
+
+// The solve minimises the energy its header states: at the result, every free vertex's gradient
+// of that energy (the rotations fitted to the input, fixed neighbours constant) is zero, checked
+// by central differences of the energy written out from its definition.
+TEST(EdgeRestoration, TheResultMinimisesTheStatedEnergy) {
+  const Patch p = cylinderPatch();
+  // The patch bent and twisted unevenly, so the fitted rotations differ from vertex to vertex.
+  std::vector<glm::dvec3> input;
+  for (size_t v = 0; v < p.rest.size(); ++v) {
+    const glm::dvec3 r = p.rest[v];
+    const double a = 0.4 * r.y + 0.1 * r.x * r.x;
+    input.emplace_back(r.x * std::cos(a) - r.z * std::sin(a), 1.1 * r.y + 0.05 * r.x,
+                       r.x * std::sin(a) + r.z * std::cos(a));
+  }
+  std::vector<bool> fixed(input.size(), false);
+  for (size_t v = 0; v < fixed.size(); v += 7)
+    fixed[v] = true;
+  const double hold = 10.0;
+  std::vector<glm::dvec3> x = input;
+  restoreEdgeLengths(p.rings, p.rest, p.triangles, fixed, 2000, hold, x);
+
+  std::vector<glm::dvec3> normal(x.size(), glm::dvec3(0.0));
+  for (const glm::uvec3& t : p.triangles)
+    for (int k = 0; k < 3; ++k)
+      normal[t[k]] += glm::cross(input[t.y] - input[t.x], input[t.z] - input[t.x]);
+  std::vector<glm::dmat3> rotation(x.size());
+  std::vector<double> stiffness(x.size(), 0.0);
+  for (size_t i = 0; i < x.size(); ++i) {
+    normal[i] = glm::normalize(normal[i]);
+    glm::dmat3 cov(0.0);
+    for (uint32_t k = p.rings.offsets[i]; k < p.rings.offsets[i + 1]; ++k) {
+      const uint32_t j = p.rings.ids[k];
+      const glm::dvec3 e = p.rest[i] - p.rest[j];
+      cov += glm::outerProduct(e, input[i] - input[j]) / glm::dot(e, e);
+      stiffness[i] += 1.0 / glm::dot(e, e);
+    }
+    rotation[i] = bestRotation(cov);
+  }
+  auto energy = [&](const std::vector<glm::dvec3>& y) {
+    double e = 0.0;
+    for (size_t i = 0; i < y.size(); ++i) {
+      for (uint32_t k = p.rings.offsets[i]; k < p.rings.offsets[i + 1]; ++k) {
+        const uint32_t j = p.rings.ids[k];
+        const glm::dvec3 r = p.rest[i] - p.rest[j], d = (y[i] - y[j]) - rotation[i] * r;
+        e += glm::dot(d, d) / glm::dot(r, r);
+      }
+      const glm::dvec3 off = y[i] - input[i];
+      const double across = glm::dot(normal[i], off);
+      e += stiffness[i] * (hold * across * across + 0.01 * glm::dot(off, off));
+    }
+    return e;
+  };
+  double worst = 0.0, scale = 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    scale = std::max(scale, stiffness[i]);
+    if (fixed[i]) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double h = 1e-6;
+      std::vector<glm::dvec3> up = x, down = x;
+      up[i][axis] += h;
+      down[i][axis] -= h;
+      worst = std::max(worst, std::abs(energy(up) - energy(down)) / (2.0 * h));
+    }
+  }
+  // Against the energy's own scale: a vertex displaced by 0.01 of an edge (~0.13 here) would
+  // see a gradient of about 2 x stiffness x 0.01 x 0.13.
+  EXPECT_LT(worst, 1e-3 * scale * 0.13) << "largest gradient of the energy at a free vertex";
+  // And the input itself is no minimum: the test can tell.
+  double before = 0.0;
+  for (size_t i = 0; i < input.size() && before == 0.0; ++i) {
+    if (fixed[i]) continue;
+    std::vector<glm::dvec3> up = input, down = input;
+    up[i].x += 1e-6;
+    down[i].x -= 1e-6;
+    before = std::abs(energy(up) - energy(down)) / 2e-6;
+  }
+  EXPECT_GT(before, 1e-3 * scale * 0.13);
 }
 
 TEST(EdgeRestoration, RefusesArraysOfAnotherMesh) {

@@ -201,13 +201,14 @@ struct CorrectionParams {
   /// Conjugate-gradient steps of the edge restoration, the last stage (implicit/
   /// edge_restoration.h; 0: off): one global as-rigid-as-possible solve over the skin shown, in
   /// which every vertex but the contact-held ones may slide along the skin and is held across it
-  /// with edge_restoration_normal_hold times its edges' stiffness; then the intersection guard
-  /// takes back what that makes cross. Tracking mode only, the skin shown only (the next step
-  /// carries the skin before it: run before the guards and carried, it made the fold cross from
-  /// 137.5 degrees). On the quality table's 12 clips it lowered the mean edge distortion on every
-  /// clip, below DQS's on 8, and the pairs on 10 (none rose); 1 local step and 30 CG steps did
-  /// as well as 4 and 60, and a hold of 3 or 30 as 10. In stateless mode it did as much, but
-  /// left stateless below tracking on robot_Punch (core/implicit/LIMITS.md).
+  /// with edge_restoration_normal_hold times the sum of its edges' weights (1 / l0^2); then the
+  /// volume it took goes back and the intersection guard takes back what that makes cross. Tracking
+  /// mode only, the skin shown only (the next step carries the skin before it: run before the
+  /// guards and carried, it made the fold cross from 137.5 degrees). On the quality table's 12
+  /// clips it lowered the mean edge distortion on every clip, below DQS's on 8, and the pairs on 10
+  /// (none rose); 1 local step and 30 CG steps did as well as 4 and 60, and a hold of 3 or 30
+  /// as 10. In stateless mode it did as much, but left stateless below tracking on robot_Punch
+  /// (core/implicit/LIMITS.md).
   int edgeRestorationIterations = 30;
   double edgeRestorationNormalHold = 10.0;
   /// Smooth skin out of the folds where a piece of it crosses itself (implicit/fold_relaxation.h),

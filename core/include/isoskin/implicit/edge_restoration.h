@@ -26,11 +26,13 @@ namespace isoskin {
 /// vertex), w_ij = 1 / |r_i - r_j|^2 (so a term is a relative change of length: a short edge
 /// counts as much as a long one, as in the edge distortion), k_i = sum_j w_ij, n_i the
 /// area-weighted normal of p at i over `triangles` (welded ids), and R_i the rotation (det +1)
-/// best mapping i's rest edges onto its edges in p (the polar part of their weighted
-/// covariance). The last term keeps the solution unique where nothing else holds a piece in
-/// place. Vertices with fixed[i] keep p_i. One local step (the rotations from p), then
-/// `iterations` steps of Jacobi-preconditioned conjugate gradients from p on the 3n x 3n system
-/// of Eq. 9 with the normal and pull terms added; at rest (p = r) the solution is p itself.
+/// best mapping i's rest edges onto its edges in p (from the SVD of their weighted covariance,
+/// bestRotation). The last term keeps the solution unique where nothing else holds a piece in
+/// place. Vertices with fixed[i] keep p_i. One local step (the rotations from p), then up to
+/// `iterations` steps of conjugate gradients (preconditioned by one scalar per vertex, the
+/// largest eigenvalue of its 3 x 3 diagonal block) from p on the 3n x 3n system of Eq. 9 with
+/// the normal and pull terms added, stopping early once the whole skin solves it to rounding:
+/// at rest (p = r), or where the skin only turned as a whole, p stays to the bit.
 /// Deterministic (parallel per vertex, reductions in order).
 void restoreEdgeLengths(const VertexRows& rings, const std::vector<glm::dvec3>& rest,
                         const std::vector<glm::uvec3>& triangles, const std::vector<bool>& fixed,
